@@ -1,0 +1,85 @@
+"""The atmosphere table (manual INTAB4; DESIGN §5).
+
+Rows are altitudes above mean sea level, strictly increasing. Wind is the *air's
+velocity* in m/s toward east, north and up (never CRS's inverted sign). Outside the
+table, consumers hold the first/last row; builders therefore make tables that span every
+altitude a flight can reach (ISA is appended above a weather source's top, see
+``rocketsim.atmosphere.build``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: CSV header of the atmosphere table, in column order.
+COLUMNS: tuple[str, ...] = (
+    "altitude_m",
+    "wind_east_mps",
+    "wind_north_mps",
+    "wind_up_mps",
+    "density_kgm3",
+    "temperature_K",
+)
+
+
+@dataclass(frozen=True, eq=False)
+class AtmosphereTable:
+    """Wind, density and temperature against altitude ASL (arrays of equal length)."""
+
+    altitude_m: np.ndarray
+    wind_east_mps: np.ndarray
+    wind_north_mps: np.ndarray
+    wind_up_mps: np.ndarray
+    density_kgm3: np.ndarray
+    temperature_K: np.ndarray
+    source: str = ""
+
+    def as_matrix(self) -> np.ndarray:
+        """The table as an (n, 6) float array in :data:`COLUMNS` order (what the kernel reads)."""
+        return np.column_stack(
+            [
+                self.altitude_m,
+                self.wind_east_mps,
+                self.wind_north_mps,
+                self.wind_up_mps,
+                self.density_kgm3,
+                self.temperature_K,
+            ]
+        ).astype(float)
+
+    @classmethod
+    def from_matrix(cls, matrix: np.ndarray, source: str = "") -> "AtmosphereTable":
+        """Build a table from an (n, 6) array in :data:`COLUMNS` order."""
+        m = np.asarray(matrix, dtype=float)
+        return cls(*(m[:, i].copy() for i in range(6)), source=source)
+
+    def sample(self, altitude_m: float) -> tuple[float, float, float, float, float]:
+        """Linear interpolation at one altitude ASL, rows held outside the table.
+
+        Returns ``(wind_east, wind_north, wind_up, density, temperature)``.
+        """
+        z = self.altitude_m
+        return tuple(
+            float(np.interp(altitude_m, z, col))
+            for col in (self.wind_east_mps, self.wind_north_mps, self.wind_up_mps, self.density_kgm3, self.temperature_K)
+        )  # type: ignore[return-value]
+
+
+def with_constant_wind(table: AtmosphereTable, speed_mps: float, from_deg: float) -> AtmosphereTable:
+    """Add a constant horizontal wind of ``speed_mps`` blowing FROM bearing ``from_deg``.
+
+    The air moves toward ``from_deg + 180°``: east component −speed·sin(from),
+    north component −speed·cos(from) (bearings clockwise from true north).
+    """
+    rad = np.radians(from_deg)
+    return AtmosphereTable(
+        table.altitude_m,
+        table.wind_east_mps - speed_mps * np.sin(rad),
+        table.wind_north_mps - speed_mps * np.cos(rad),
+        table.wind_up_mps,
+        table.density_kgm3,
+        table.temperature_K,
+        source=table.source,
+    )
