@@ -164,8 +164,11 @@ def read_eng(path: str | os.PathLike[str]) -> list[Motor]:
 
 
 def _num(value: float) -> str:
-    """A number for the file: up to 10 significant digits, no trailing zeros."""
-    text = format(float(value), ".10g")
+    """A number for the file: 10 significant digits when that reads back exactly, else all."""
+    value = float(value)
+    text = format(value, ".10g")
+    if float(text) != value:
+        text = repr(value)
     return "0" if text == "-0" else text
 
 
