@@ -78,7 +78,9 @@ def check_curve(points: list[CurvePoint], source: str, where: str, problems: lis
             problems.append(Problem(source, p.where, f"thrust must be >= 0 N, got {p.thrust_n:g}"))
         if resolved and p.time_s <= resolved[-1].time_s:
             last = resolved[-1].time_s
-            bumped = max(last + STEP_S, math.nextafter(last, math.inf))
+            bumped = float(f"{last + STEP_S:.12g}")  # 3.77 -> 3.770001, not 3.7700009999999997
+            if bumped <= last:
+                bumped = math.nextafter(last, math.inf)
             resolved.append(CurvePoint(bumped, p.thrust_n, p.where, p.propellant_kg))
         else:
             resolved.append(p)
