@@ -1,0 +1,309 @@
+"""Read a Rocksim ``.rkt`` design (XML) into rocketsim parts (SCHEMA.md in the reference set).
+
+Everything the file stores in its own units (mm, g, rad) goes through ONE table,
+:data:`FIELD_UNITS` → :data:`UNIT_FACTORS`, into SI. Positions are resolved to "from the nose
+tip of the stacked rocket to the part's foremost point" (``LocationMode`` 0: parent's front,
+1: nose tip, 2: parent's aft end, positive forward, placing the part's aft end). Values are
+never clamped: a negative length or a non-number is an :class:`~rocketsim.errors.InputError`
+naming the file and the element path; parts the physics cannot represent are kept as mass
+and reported in the design's ``warnings``.
+
+Mass and CG of every part are Rocksim's own: ``KnownMass``/``KnownCG`` when ``UseKnownCG``
+is 1, else ``CalcMass``/``CalcCG`` (CG from the part's front). A part whose own CG under
+rocketsim's rule (tubes, rings and cylinders at L/2, fins at the planform centroid) is not
+Rocksim's, and every nose cone and transition (their CG depends on wall, shoulder and
+construction, which rocketsim does not model), is written with mass 0 plus a point mass
+at Rocksim's CG, so the airframe mass and CG are Rocksim's exactly.
+
+Parts are built by :mod:`rocketsim.formats.rkt_parts`; :mod:`rocketsim.mission.importer`
+turns a design into a mission file.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+from rocketsim.errors import InputError, Problem
+from rocketsim.mission.model import MassOverrides
+from rocketsim.rocket.parts import Part
+
+#: File unit → SI factor.
+UNIT_FACTORS: dict[str, float] = {"mm": 1e-3, "g": 1e-3, "m": 1.0, "rad": 1.0, "1": 1.0}
+
+#: Rocksim field → the unit it is stored in (SCHEMA.md §2). Fields not listed are unitless.
+FIELD_UNITS: dict[str, str] = {
+    **{k: "mm" for k in (
+        "Len", "OD", "ID", "BaseDia", "FrontDia", "RearDia", "Xb", "KnownCG", "CalcCG", "RadialLoc",
+        "RootChord", "TipChord", "SemiSpan", "SweepDistance", "Thickness", "Dia", "SpillHoleDia",
+        "Width", "MotorDia", "EngineOverhang", "Stage3CG", "Stage2CGAlone", "Stage1CGAlone", "WallThickness",
+    )},
+    **{k: "g" for k in ("KnownMass", "CalcMass", "Stage3Mass", "Stage2Mass", "Stage1Mass")},
+    # Rocket-level BarromanXN list is mm (SCHEMA §2); DeployAltitude: m (inferred, no example > 0).
+    "BarromanXN": "mm",
+    "DeployAltitude": "m",
+    "RadialAngle": "rad",
+}
+
+STAGE_ELEMENTS: tuple[str, ...] = ("Stage3Parts", "Stage2Parts", "Stage1Parts")  # top stage first
+_DTD = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
+
+
+@dataclass(frozen=True)
+class ImportedPart:
+    """One rocketsim part and where it came from: the Rocksim part name and element,
+    Rocksim's ``SerialNo`` (links recovery events) and a note for the TOML comment."""
+
+    part: Part
+    rocksim_name: str
+    element: str
+    serial: int | None = None
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class MotorMountInfo:
+    """A Rocksim motor mount: its name, front/aft (m from the nose tip), and where an
+    engine block inside it stops the motor's forward end (None if it has none)."""
+
+    name: str
+    front: float
+    aft: float
+    block_aft: float | None = None
+
+
+@dataclass(frozen=True)
+class StageDesign:
+    """One stage of the design. ``front``/``length``: m, the stage's external parts only."""
+
+    name: str
+    parts: tuple[ImportedPart, ...]
+    front: float
+    length: float
+    overrides: MassOverrides | None = None
+    mounts: tuple[MotorMountInfo, ...] = ()
+    stored_motor: str | None = None
+
+
+@dataclass(frozen=True)
+class RocksimDesign:
+    """A parsed Rocksim design: stages top first, positions from the stacked nose tip.
+
+    ``stored_cp`` holds Rocksim's Barrowman CP (m from the tip) for the stacks "top stage
+    alone", "top two", "all three" where stored; ``deploy_altitudes`` maps a recovery
+    part's ``SerialNo`` to its event's ``DeployAltitude`` (m, only values > 0).
+    """
+
+    name: str
+    source: str
+    stages: tuple[StageDesign, ...]
+    warnings: tuple[str, ...]
+    stored_cp: tuple[float | None, ...] = ()
+    deploy_altitudes: dict[int, float] = field(default_factory=dict)
+
+
+class PartSkipped(Exception):
+    """Raised inside a part builder after its problem was recorded; the walk goes on."""
+
+
+@dataclass
+class Reader:
+    """Reads numbers and flags from one file, recording problems and warnings (per call of
+    :func:`parse_rkt_bytes`; nothing global)."""
+
+    source: str
+    problems: list[Problem] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    def fail(self, where: str, message: str) -> PartSkipped:
+        """Record a problem and return the exception that skips the current part."""
+        self.problems.append(Problem(self.source, where, message))
+        return PartSkipped(message)
+
+    def raw(self, elem: ET.Element, name: str, where: str, default: float | None = None) -> float:
+        """A field as a finite number in the file's own unit (``default`` when absent)."""
+        child = elem.find(name)
+        text = child.text.strip() if child is not None and child.text else ""
+        if not text:
+            if default is None:
+                raise self.fail(f"{where}/{name}", "missing (a design needs its geometry; is this a stripped file?)")
+            return default
+        try:
+            value = float(text)
+        except ValueError:
+            raise self.fail(f"{where}/{name}", f"not a number: {text[:40]!r}") from None
+        if not math.isfinite(value):
+            raise self.fail(f"{where}/{name}", f"not a finite number: {text[:40]!r}")
+        return value
+
+    def num(self, elem: ET.Element, name: str, where: str, default: float | None = None, *, nonneg: bool = True) -> float:
+        """A field converted to SI through :data:`FIELD_UNITS`; negative values are an error
+        when ``nonneg`` (never clamped)."""
+        value = self.raw(elem, name, where, default)
+        unit = FIELD_UNITS.get(name, "1")
+        if nonneg and value < 0.0:
+            raise self.fail(f"{where}/{name}", f"must be >= 0, got {value:g} {unit}")
+        return value * UNIT_FACTORS[unit]
+
+    def flag(self, elem: ET.Element, name: str, where: str, default: int = 0) -> int:
+        """An integer code or flag (``ShapeCode``, ``LocationMode``, ``UseKnownCG``...)."""
+        value = self.raw(elem, name, where, float(default))
+        if value != int(value):
+            raise self.fail(f"{where}/{name}", f"must be a whole number, got {value:g}")
+        return int(value)
+
+    def text(self, elem: ET.Element, name: str, default: str = "") -> str:
+        """A text field (CDATA included), stripped."""
+        child = elem.find(name)
+        return child.text.strip() if child is not None and child.text else default
+
+
+def parse_rkt(path: str | Path) -> RocksimDesign:
+    """Read and parse a Rocksim file. Raises :class:`InputError` (exit 2) on any problem."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise InputError.single(path.name, "", f"cannot read the file ({exc.strerror or exc})") from None
+    return parse_rkt_bytes(data, path.name)
+
+
+def _xml_root(data: bytes, source: str) -> ET.Element:
+    """The parsed document root; refuses DTDs and entities (no entity expansion attacks)."""
+    if _DTD.search(data):
+        raise InputError.single(source, "", "refused: the XML declares a DOCTYPE or ENTITY (Rocksim files never do)")
+    try:
+        root = ET.fromstring(data)
+    except ET.ParseError as exc:
+        line, column = getattr(exc, "position", (0, 0))
+        raise InputError.single(source, f"line {line}, column {column}", f"broken XML ({exc})") from None
+    if root.tag != "RockSimDocument":
+        raise InputError.single(source, root.tag, "not a Rocksim design (the root element is not <RockSimDocument>)")
+    return root
+
+
+def parse_rkt_bytes(data: bytes, source: str) -> RocksimDesign:
+    """Parse the bytes of a ``.rkt`` file; ``source`` names it in messages."""
+    from rocketsim.formats.rkt_parts import StageWalker
+
+    root = _xml_root(data, source)
+    design = root.find("DesignInformation/RocketDesign")
+    if design is None:
+        raise InputError.single(source, "RockSimDocument/DesignInformation/RocketDesign", "missing: no rocket design in the file")
+    reader = Reader(source)
+    try:
+        count = reader.flag(design, "StageCount", "RocketDesign", 1)
+    except PartSkipped:
+        raise InputError(reader.problems) from None
+    if not 1 <= count <= 3:
+        raise InputError.single(source, "RocketDesign/StageCount", f"must be 1, 2 or 3, got {count}")
+    stages = _read_stages(design, count, reader, StageWalker(reader))
+    if reader.problems:
+        raise InputError(reader.problems)
+    motors = _stored_motor_names(root)
+    stages = [replace(st, stored_motor=motors[i]) for i, st in enumerate(stages)]
+    return RocksimDesign(
+        name=reader.text(design, "Name") or Path(source).stem,
+        source=source,
+        stages=tuple(stages),
+        warnings=tuple(reader.warnings),
+        stored_cp=_stored_cp(design, count, reader),
+        deploy_altitudes=_deploy_altitudes(design, reader),
+    )
+
+
+def _read_stages(design: ET.Element, count: int, reader: Reader, walker) -> list[StageDesign]:
+    """Walk the used ``StageNParts`` lists (top first), stacking stages nose to tail."""
+    names = {1: ("main",), 2: ("upper", "booster"), 3: ("upper", "middle", "booster")}[count]
+    stages: list[StageDesign] = []
+    front = 0.0
+    for index, tag in enumerate(STAGE_ELEMENTS[:count]):
+        where = f"RocketDesign/{tag}"
+        element = design.find(tag)
+        if element is None or len(element) == 0:
+            reader.problems.append(Problem(reader.source, where, "missing or empty: the design has no parts here"))
+            continue
+        stage = walker.stage(element, where, names[index], front)
+        stage = _with_stage_overrides(stage, design, index, reader)
+        stages.append(stage)
+        front += stage.length
+    if not any(s.length > 0 for s in stages) and not reader.problems:
+        reader.problems.append(Problem(reader.source, "RocketDesign", "no geometry: no nose cone, body tube or transition"))
+    return stages
+
+
+_STAGE_OVERRIDE_FIELDS = (("Stage3Mass", "Stage3CG"), ("Stage2Mass", "Stage2CGAlone"), ("Stage1Mass", "Stage1CGAlone"))
+
+
+def _with_stage_overrides(stage: StageDesign, design: ET.Element, index: int, reader: Reader) -> StageDesign:
+    """Apply Rocksim's whole-stage mass/CG override (``UseKnownMass`` = 1, values > 0).
+
+    A stage CG is measured from that stage's own front (SCHEMA §3, inferred). Values stored
+    with ``UseKnownMass`` = 0 are Rocksim's own leftovers: not applied, only reported.
+    """
+    mass_field, cg_field = _STAGE_OVERRIDE_FIELDS[index]
+    try:
+        use = reader.flag(design, "UseKnownMass", "RocketDesign", 0)
+        mass = reader.num(design, mass_field, "RocketDesign", 0.0)
+        cg = reader.num(design, cg_field, "RocketDesign", 0.0)
+    except PartSkipped:
+        return stage
+    if mass <= 0.0 and cg <= 0.0:
+        return stage
+    if use != 1:
+        reader.warnings.append(
+            f"stage {stage.name!r}: Rocksim stored {mass_field} = {mass * 1e3:g} g, {cg_field} = {cg * 1e3:g} mm "
+            "with UseKnownMass = 0; not applied as an override"
+        )
+        return stage
+    overrides = MassOverrides(mass=mass if mass > 0.0 else None, cg=stage.front + cg if cg > 0.0 else None)
+    return replace(stage, overrides=overrides)
+
+
+def _stored_motor_names(root: ET.Element) -> tuple[str | None, ...]:
+    """The motors of the first stored Rocksim simulation, per stage top first
+    (``"Estes C6"``), or None per stage without one (SCHEMA §7)."""
+    result = root.find("SimulationResultsList/SimulationResults")
+    names: list[str | None] = []
+    for tag in ("Stage3Engines", "Stage2Engines", "Stage1Engines"):
+        engine = result.find(f"{tag}/EngineSet") if result is not None else None
+        if engine is None:
+            names.append(None)
+            continue
+        code = (engine.findtext("EngineCode") or "").strip()
+        mfg = (engine.findtext("EngineMfg") or "").strip()
+        names.append(f"{mfg} {code}".strip() or None)
+    return tuple(names)
+
+
+def _stored_cp(design: ET.Element, count: int, reader: Reader) -> tuple[float | None, ...]:
+    """Rocksim's stored Barrowman CP per stack (m from the tip), slots 1..count."""
+    text = reader.text(design, "BarromanXN")
+    if not text:
+        return ()
+    values: list[float | None] = []
+    for item in text.split(",")[1 : count + 1]:
+        try:
+            x = float(item) * UNIT_FACTORS[FIELD_UNITS["BarromanXN"]]
+        except ValueError:
+            x = float("nan")
+        values.append(x if math.isfinite(x) and x > 0.0 else None)
+    return tuple(values)
+
+
+def _deploy_altitudes(design: ET.Element, reader: Reader) -> dict[int, float]:
+    """Recovery events' ``DeployAltitude`` (> 0 only) by the linked part's ``SerialNo``."""
+    found: dict[int, float] = {}
+    for i, event in enumerate(design.findall("SimulationEventList/SimulationEvent")):
+        where = f"RocketDesign/SimulationEventList/SimulationEvent[{i + 1}]"
+        try:
+            serial = reader.flag(event, "PartSerialNo", where, -1)
+            altitude = reader.num(event, "DeployAltitude", where, 0.0)
+        except PartSkipped:
+            continue
+        if serial >= 0 and altitude > 0.0:
+            found[serial] = altitude
+    return found

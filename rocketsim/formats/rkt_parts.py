@@ -1,0 +1,375 @@
+"""Rocksim part elements → rocketsim parts (used by :mod:`rocketsim.formats.rkt`).
+
+One :class:`StageWalker` call per stage: the external parts (``NoseCone``, ``BodyTube``,
+``Transition``) are stacked nose to tail in document order; everything else is placed from
+its parent through ``Xb``/``LocationMode``. Builders are a literal registry (tag → method).
+Values arrive in SI from :class:`~rocketsim.formats.rkt.Reader`; positions in m from the
+nose tip of the stacked rocket.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections import Counter
+from dataclasses import dataclass, replace
+from typing import Callable, Iterator
+
+from rocketsim.formats import rkt_geometry as geo
+from rocketsim.formats.rkt import ImportedPart, MotorMountInfo, PartSkipped, Reader, StageDesign, UNIT_FACTORS
+from rocketsim.rocket.parts import ConeTransition, Cylinder, FinSet, Nose, Parachute, Part, PointMass, Tube
+
+EXTERNAL: tuple[str, ...] = ("NoseCone", "BodyTube", "Transition")
+_CG_TOLERANCE_M = 5e-4  # a part keeps its mass when its own CG is within 0.5 mm of Rocksim's
+
+
+@dataclass(frozen=True)
+class Frame:
+    """The parent a child is placed from: front and length in m; ``pod`` names the
+    enclosing external pod (its contents become mass only); ``mount`` indexes the
+    enclosing motor mount; ``radial`` is the pod's distance from the axis, m."""
+
+    front: float
+    length: float
+    pod: str | None = None
+    mount: int | None = None
+    radial: float = 0.0
+
+
+def children(element: ET.Element, where: str) -> Iterator[tuple[ET.Element, str]]:
+    """Child elements with their path, numbered per tag from 1 (``BodyTube[2]``)."""
+    seen: Counter[str] = Counter()
+    for child in element:
+        seen[child.tag] += 1
+        yield child, f"{where}/{child.tag}[{seen[child.tag]}]"
+
+
+class StageWalker:
+    """Builds the parts of one stage at a time; holds only that walk's state."""
+
+    def __init__(self, reader: Reader) -> None:
+        self.r = reader
+        self._parts: list[ImportedPart] = []
+        self._mounts: list[MotorMountInfo] = []
+        self._builders: dict[str, Callable[[ET.Element, str, float, Frame], None]] = {
+            "BodyTube": self._inner_tube,
+            "Ring": self._ring,
+            "FinSet": self._finset,
+            "CustomFinSet": self._custom_finset,
+            "TubeFinSet": self._mass_only_unmodelled,
+            "RingTail": self._mass_only_unmodelled,
+            "MassObject": self._mass_object,
+            "Parachute": self._parachute,
+            "Streamer": self._streamer,
+            "LaunchLug": self._launch_lug,
+            "ExternalPod": self._pod,
+            "SubAssembly": self._subassembly,
+            "NoseCone": self._mass_only_unmodelled,
+            "Transition": self._mass_only_unmodelled,
+        }
+
+    # -- walking -------------------------------------------------------------------------
+    def stage(self, element: ET.Element, where: str, name: str, front: float) -> StageDesign:
+        """All parts of one ``StageNParts`` list whose first external part starts at
+        ``front`` (m from the nose tip)."""
+        self._parts, self._mounts = [], []
+        x = front
+        for child, cwhere in children(element, where):
+            if child.tag not in EXTERNAL:
+                self.r.warnings.append(f"{cwhere}: a {child.tag} directly in the stage list; placed from the stage's front")
+                self.attached(child, cwhere, Frame(front, 0.0))
+                continue
+            try:
+                if self._removed(child, cwhere):
+                    continue
+                length = self.r.num(child, "Len", cwhere)
+                if length <= 0.0:
+                    raise self.r.fail(f"{cwhere}/Len", "must be > 0 for an external part")
+                frame = self._external(child, cwhere, x, length)
+            except PartSkipped:
+                continue
+            x += length
+            self._walk(child, cwhere, frame)
+        return StageDesign(name, tuple(self._parts), front, x - front, mounts=tuple(self._mounts))
+
+    def _walk(self, parent: ET.Element, where: str, frame: Frame) -> None:
+        attached = parent.find("AttachedParts")
+        if attached is not None:
+            for child, cwhere in children(attached, f"{where}/AttachedParts"):
+                self.attached(child, cwhere, frame)
+
+    def attached(self, child: ET.Element, where: str, frame: Frame) -> None:
+        """Place and build one attached part (and, through it, its own children)."""
+        try:
+            if self._removed(child, where):
+                return
+            front = self._position(child, where, frame)
+            builder = self._builders.get(child.tag)
+            if builder is None:
+                self.r.warnings.append(f"{where}: unknown Rocksim part <{child.tag}>; kept as mass only")
+                builder = self._mass_only_unmodelled
+            if frame.pod is not None and child.tag not in ("ExternalPod", "SubAssembly"):
+                builder = self._pod_content
+            builder(child, where, front, frame)
+        except PartSkipped:
+            return
+
+    def _removed(self, elem: ET.Element, where: str) -> bool:
+        if self.r.flag(elem, "Removed", where, 0) == 1:
+            self.r.warnings.append(f"{where} {self._name(elem)!r}: marked Removed in Rocksim; not imported")
+            return True
+        return False
+
+    def _own_length(self, elem: ET.Element, where: str) -> float:
+        if elem.tag in ("FinSet", "CustomFinSet"):
+            return self.r.num(elem, "RootChord", where)
+        if elem.tag in ("ExternalPod", "SubAssembly"):
+            return 0.0
+        return self.r.num(elem, "Len", where, 0.0)
+
+    def _position(self, elem: ET.Element, where: str, frame: Frame) -> float:
+        """Front of ``elem`` in m from the nose tip (SCHEMA §4)."""
+        mode = self.r.flag(elem, "LocationMode", where, 0)
+        xb = self.r.num(elem, "Xb", where, 0.0, nonneg=False)
+        if mode == 0:
+            return frame.front + xb
+        if mode == 1:
+            return xb
+        if mode == 2:
+            return frame.front + frame.length - xb - self._own_length(elem, where)
+        raise self.r.fail(f"{where}/LocationMode", f"must be 0, 1 or 2, got {mode}")
+
+    # -- mass ----------------------------------------------------------------------------
+    def _mass_cg(self, elem: ET.Element, where: str, own_length: float) -> tuple[float, float]:
+        """Rocksim's mass (kg) and CG (m from the part's front) for this part alone.
+
+        ``MassObject`` CGs are put at the object's centre: their ``KnownCG`` repeats ``Xb``
+        in every file we have, and only the centre reproduces the stored stage CG of
+        BodyTubeChildrenTest (426.63 mm).
+        """
+        if self.r.flag(elem, "UseKnownCG", where, 0) == 1:
+            mass = self.r.num(elem, "KnownMass", where, 0.0)
+            cg = self.r.num(elem, "KnownCG", where, 0.0, nonneg=False)
+            if elem.tag == "MassObject":
+                cg = own_length / 2.0
+            elif cg == 0.0:  # an unset KnownCG: Rocksim keeps its own computed CG
+                cg = self.r.num(elem, "CalcCG", where, own_length / 2.0, nonneg=False)
+            return mass, cg
+        if elem.find("CalcMass") is None:
+            self.r.warnings.append(f"{where} {self._name(elem)!r}: no stored CalcMass; imported with mass 0")
+            return 0.0, own_length / 2.0
+        mass = self.r.num(elem, "CalcMass", where)
+        return mass, self.r.num(elem, "CalcCG", where, own_length / 2.0, nonneg=False)
+
+    def _emit(self, elem: ET.Element, part: Part, mass: float, cg: float, own_cg: float | None, note: str = "") -> None:
+        """Add ``part`` carrying ``mass`` if its own CG (m, from the tip) is Rocksim's ``cg``;
+        otherwise add it massless plus a point mass at Rocksim's CG."""
+        name = self._name(elem)
+        serial = self._serial(elem)
+        if mass == 0.0 or (own_cg is not None and abs(own_cg - cg) <= _CG_TOLERANCE_M):
+            self._parts.append(ImportedPart(replace(part, mass=mass), name, elem.tag, serial, note))
+            return
+        self._parts.append(ImportedPart(replace(part, mass=0.0), name, elem.tag, serial, note))
+        point = PointMass(mass=mass, position=cg, radial_position=0.0, name=f"{name} (mass)")
+        self._parts.append(ImportedPart(point, name, elem.tag, None, f"Rocksim's mass and CG of {name!r}"))
+
+    def _name(self, elem: ET.Element) -> str:
+        return " ".join(self.r.text(elem, "Name", elem.tag).split())
+
+    def _serial(self, elem: ET.Element) -> int | None:
+        text = self.r.text(elem, "SerialNo")
+        return int(text) if text.isdigit() else None
+
+    # -- external parts ------------------------------------------------------------------
+    def _external(self, elem: ET.Element, where: str, front: float, length: float) -> Frame:
+        mass, cg = self._mass_cg(elem, where, length)
+        name = self._name(elem)
+        if elem.tag == "NoseCone":
+            choice = geo.nose_shape(self.r.flag(elem, "ShapeCode", where, 1), self.r.num(elem, "ShapeParameter", where, 0.0))
+            if choice.warning:
+                self.r.warnings.append(f"{where} {name!r}: {choice.warning}")
+            diameter = self._positive(elem, "BaseDia", where)
+            part: Part = Nose(choice.shape, length, diameter, 0.0, front, choice.exponent, name)
+            self._emit(elem, part, mass, front + cg, None)
+            return Frame(front, length)
+        if elem.tag == "Transition":
+            if self.r.flag(elem, "ShapeCode", where, 0) != 0:
+                self.r.warnings.append(f"{where} {name!r}: non-conical transition approximated as conical")
+            fore, aft = self.r.num(elem, "FrontDia", where), self.r.num(elem, "RearDia", where)
+            self._emit(elem, ConeTransition(fore, aft, length, 0.0, front, True, name), mass, front + cg, None)
+            return Frame(front, length)
+        outer = self._positive(elem, "OD", where)
+        inner = self.r.num(elem, "ID", where, 0.0)
+        if inner >= outer:
+            raise self.r.fail(f"{where}/ID", f"must be < OD ({outer * 1e3:g} mm), got {inner * 1e3:g} mm")
+        self._emit(elem, Tube(length, inner, outer, 0.0, front, True, name), mass, front + cg, front + length / 2.0)
+        return Frame(front, length, mount=self._mount(elem, where, front, length))
+
+    def _positive(self, elem: ET.Element, name: str, where: str) -> float:
+        value = self.r.num(elem, name, where)
+        if value <= 0.0:
+            raise self.r.fail(f"{where}/{name}", "must be > 0")
+        return value
+
+    def _mount(self, elem: ET.Element, where: str, front: float, length: float) -> int | None:
+        if self.r.flag(elem, "IsMotorMount", where, 0) != 1:
+            return None
+        self._mounts.append(MotorMountInfo(self._name(elem), front, front + length))
+        return len(self._mounts) - 1
+
+    # -- attached parts ------------------------------------------------------------------
+    def _inner_tube(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        length = self._positive(elem, "Len", where)
+        outer = self._positive(elem, "OD", where)
+        inner = self.r.num(elem, "ID", where, 0.0)
+        mass, cg = self._mass_cg(elem, where, length)
+        name = self._name(elem)
+        if inner < outer:
+            part: Part = Tube(length, inner, outer, 0.0, front, False, name)
+        else:
+            self.r.warnings.append(f"{where} {name!r}: ID >= OD; imported as a solid cylinder")
+            part = Cylinder(length, outer, 0.0, front, False, name)
+        self._emit(elem, part, mass, front + cg, front + length / 2.0)
+        mount = self._mount(elem, where, front, length)
+        self._walk(elem, where, Frame(front, length, mount=mount if mount is not None else frame.mount))
+
+    def _ring(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        length = self.r.num(elem, "Len", where, 0.0)
+        outer = self.r.num(elem, "OD", where, 0.0)
+        inner = self.r.num(elem, "ID", where, 0.0)
+        usage = self.r.flag(elem, "UsageCode", where, 0)
+        mass, cg = self._mass_cg(elem, where, length)
+        name = self._name(elem)
+        if length <= 0.0 or outer <= 0.0:
+            self.r.warnings.append(f"{where} {name!r}: ring without length or diameter; kept as a point mass")
+            self._emit(elem, PointMass(0.0, front + cg, 0.0, name), mass, front + cg, front + cg)
+        elif usage == 1 or inner <= 0.0 or inner >= outer:
+            if 0.0 < inner and inner >= outer and usage != 1:
+                self.r.warnings.append(f"{where} {name!r}: ID >= OD; imported as a solid cylinder")
+            self._emit(elem, Cylinder(length, outer, 0.0, front, False, name), mass, front + cg, front + length / 2.0)
+        else:
+            self._emit(elem, Tube(length, inner, outer, 0.0, front, False, name), mass, front + cg, front + length / 2.0)
+        if usage == 2 and frame.mount is not None:
+            self._mounts[frame.mount] = replace(self._mounts[frame.mount], block_aft=front + length)
+        self._walk(elem, where, Frame(front, length, mount=frame.mount))
+
+    def _fin_common(self, elem: ET.Element, where: str) -> tuple[int, float]:
+        count = self.r.flag(elem, "FinCount", where, 0)
+        if not 1 <= count <= 16:
+            raise self.r.fail(f"{where}/FinCount", f"must be 1..16, got {count}")
+        if self.r.num(elem, "CantAngle", where, 0.0, nonneg=False) != 0.0:
+            self.r.warnings.append(f"{where} {self._name(elem)!r}: fin cant is not modelled (no roll forcing)")
+        return count, self._positive(elem, "Thickness", where)
+
+    def _finset(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        count, thickness = self._fin_common(elem, where)
+        root = self._positive(elem, "RootChord", where)
+        span = self._positive(elem, "SemiSpan", where)
+        name = self._name(elem)
+        if self.r.flag(elem, "ShapeCode", where, 0) == 1:
+            trap = geo.elliptical_trapezoid(root, span)
+            self.r.warnings.append(
+                f"{where} {name!r}: elliptical fins imported as the trapezoid of equal area, span and centroid "
+                f"(tip chord {trap.tip_chord * 1e3:.1f} mm, sweep {trap.sweep * 1e3:.1f} mm)"
+            )
+        else:
+            tip = self.r.num(elem, "TipChord", where, 0.0)
+            trap = geo.Trapezoid(root, tip, self.r.num(elem, "SweepDistance", where, 0.0, nonneg=False), span)
+        self._add_fins(elem, where, front, count, thickness, trap)
+
+    def _custom_finset(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        count, thickness = self._fin_common(elem, where)
+        try:
+            points = geo.parse_point_list(self.r.text(elem, "PointList"))
+            trap_mm = geo.polygon_trapezoid(points)
+        except ValueError as exc:
+            raise self.r.fail(f"{where}/PointList", f"not a usable fin outline ({exc})") from None
+        k = UNIT_FACTORS["mm"]
+        trap = geo.Trapezoid(trap_mm.root_chord * k, trap_mm.tip_chord * k, trap_mm.sweep * k, trap_mm.span * k, trap_mm.offset * k)
+        self.r.warnings.append(
+            f"{where} {self._name(elem)!r}: free-form fins imported as the trapezoid of equal area, span and centroid "
+            f"(root {trap.root_chord * 1e3:.1f}, tip {trap.tip_chord * 1e3:.1f}, sweep {trap.sweep * 1e3:.1f} mm)"
+        )
+        self._add_fins(elem, where, front, count, thickness, trap)
+
+    def _add_fins(self, elem: ET.Element, where: str, front: float, count: int, thickness: float, trap: geo.Trapezoid) -> None:
+        mass, cg = self._mass_cg(elem, where, trap.root_chord)
+        x0 = front + trap.offset
+        fins = FinSet(count, trap.root_chord, trap.tip_chord, trap.sweep, trap.span, thickness, 0.0, x0, self._name(elem))
+        own_cg = x0 + geo.trapezoid_centroid_x(trap.root_chord, trap.tip_chord, trap.sweep)
+        self._emit(elem, fins, mass, front + cg, own_cg)
+        self._walk(elem, where, Frame(front, trap.root_chord))
+
+    def _mass_object(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        length = self.r.num(elem, "Len", where, 0.0)
+        mass, cg = self._mass_cg(elem, where, length)
+        radial = self.r.num(elem, "RadialLoc", where, 0.0)
+        part = PointMass(0.0, front + cg, radial, self._name(elem))
+        self._emit(elem, part, mass, front + cg, front + cg)
+
+    def _parachute(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        length = self.r.num(elem, "Len", where, 0.0)
+        mass, cg = self._mass_cg(elem, where, length)
+        diameter = self._positive(elem, "Dia", where)
+        spill = self.r.num(elem, "SpillHoleDia", where, 0.0)
+        count = max(self.r.flag(elem, "ChuteCount", where, 1), 1)
+        cd = self._positive(elem, "DragCoefficient", where)
+        area = count * math.pi / 4.0 * (diameter**2 - spill**2)
+        if area <= 0.0:
+            raise self.r.fail(f"{where}/SpillHoleDia", "spill hole as large as the canopy")
+        # A parachute has no length here: its position is Rocksim's CG of the packed chute.
+        chute = Parachute(cd_s=cd * area, mass=0.0, position=front + cg, role="drogue", cd=cd, area=area, name=self._name(elem))
+        self._emit(elem, chute, mass, front + cg, front + cg)
+
+    def _streamer(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        length = self._positive(elem, "Len", where)
+        width = self._positive(elem, "Width", where)
+        cd = self._positive(elem, "DragCoefficient", where)
+        count = max(self.r.flag(elem, "StreamerCount", where, 1), 1)
+        packed = self.r.num(elem, "Len", where, 0.0)
+        mass, cg = self._mass_cg(elem, where, packed)
+        cd_s = cd * length * width * count
+        name = self._name(elem)
+        self.r.warnings.append(
+            f"{where} {name!r}: streamer imported as a canopy of drag area cd_s = Cd x length x width = {cd_s:.4g} m^2"
+        )
+        chute = Parachute(cd_s=cd_s, mass=0.0, position=front + cg, role="drogue", name=name)
+        self._emit(elem, chute, mass, front + cg, front + cg)
+
+    def _launch_lug(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        mass, cg = self._mass_cg(elem, where, self.r.num(elem, "Len", where, 0.0))
+        name = self._name(elem)
+        self.r.warnings.append(f"{where} {name!r}: launch lug kept as mass; its drag is not modelled")
+        radial = self.r.num(elem, "RadialLoc", where, 0.0)
+        self._emit(elem, PointMass(0.0, front + cg, radial, name), mass, front + cg, front + cg)
+
+    def _mass_only_unmodelled(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        mass, cg = self._mass_cg(elem, where, self._own_length(elem, where))
+        name = self._name(elem)
+        self.r.warnings.append(
+            f"{where} {name!r}: {elem.tag} is not modelled aerodynamically; kept as a {mass * 1e3:.4g} g point mass"
+        )
+        self._emit(elem, PointMass(0.0, front + cg, 0.0, name), mass, front + cg, front + cg, note=f"{elem.tag}: mass only")
+        self._walk(elem, where, Frame(front, self._own_length(elem, where), frame.pod, frame.mount, frame.radial))
+
+    def _pod_content(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        mass, cg = self._mass_cg(elem, where, self._own_length(elem, where))
+        name = self._name(elem)
+        point = PointMass(0.0, front + cg, frame.radial, name)
+        self._emit(elem, point, mass, front + cg, front + cg, note=f"{elem.tag} in pod {frame.pod!r}: mass only")
+        self._walk(elem, where, Frame(front, self._own_length(elem, where), frame.pod, None, frame.radial))
+
+    def _pod(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        name = self._name(elem)
+        radial = frame.radial + self.r.num(elem, "RadialLoc", where, 0.0)
+        self.r.warnings.append(
+            f"{where} {name!r}: external pods are not modelled aerodynamically; their parts are kept as point masses"
+        )
+        mass, cg = self._mass_cg(elem, where, 0.0)
+        if mass > 0.0:
+            self._emit(elem, PointMass(0.0, front + cg, radial, name), mass, front + cg, front + cg)
+        self._walk(elem, where, Frame(front, 0.0, frame.pod or name, None, radial))
+
+    def _subassembly(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
+        aft = frame.front + frame.length
+        self._walk(elem, where, Frame(front, max(aft - front, 0.0), frame.pod, frame.mount, frame.radial))
