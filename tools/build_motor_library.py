@@ -25,7 +25,7 @@ from pathlib import Path
 
 from rocketsim.formats.eng import read_eng, write_eng
 from rocketsim.rocket.motor import Motor
-from rocketsim.rocket.motor_library import _Code, manufacturer_key
+from rocketsim.rocket.motor_library import codes_compatible, manufacturer_key
 
 REPO = Path(__file__).resolve().parents[1]
 MARKER = " written by tools/build_motor_library.py"
@@ -74,7 +74,7 @@ def build(reference: Path, out: Path) -> list[tuple[str, Motor, str, str]]:
                 motor = _shipped(motor, folder, path)
                 if folder == "crs/motors" and any(
                     manufacturer_key(m.manufacturer) == manufacturer_key(motor.manufacturer)
-                    and _Code.of(m.code).compatible(_Code.of(motor.code))
+                    and codes_compatible(m.code, motor.code)
                     for _, m, _, _ in rows
                 ):
                     continue  # the OpenRocket curve of this motor is kept

@@ -133,6 +133,11 @@ class _Code:
         return not (self.suffix and other.suffix and self.suffix != other.suffix)
 
 
+def codes_compatible(a: str, b: str) -> bool:
+    """Whether two motor codes can name the same motor (``"H153"`` and ``"244H153"``: yes)."""
+    return _Code.of(a).compatible(_Code.of(b))
+
+
 def manufacturer_key(name: str) -> str:
     """One key per manufacturer: ``"CTI"``, ``"Cesaroni Technology Inc."`` → ``"cesaroni"``."""
     squeezed = re.sub(r"[^a-z0-9]", "", name.lower())
