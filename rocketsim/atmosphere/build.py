@@ -28,6 +28,8 @@ The pad is ``site.altitude`` (m ASL); tables from weather models are above MSL.
 
 from __future__ import annotations
 
+from datetime import datetime
+from pathlib import Path
 from typing import Callable
 
 import numpy as np
@@ -39,6 +41,8 @@ from rocketsim.errors import InputError
 from rocketsim.formats.atmosphere_csv import read_atmosphere_csv
 from rocketsim.formats.era5 import read_era5
 from rocketsim.formats.f214 import read_f214
+from rocketsim.formats.metoffice import read_metoffice
+from rocketsim.formats.pp import read_pp_atmosphere
 from rocketsim.formats.sounding import read_sounding
 from rocketsim.mission.model import AtmosphereSpec, Site
 
@@ -51,14 +55,14 @@ TAPER_M = 5000.0
 Builder = Callable[[AtmosphereSpec, Site, str], AtmosphereTable]
 
 
-def _need_file(spec: AtmosphereSpec, source_label: str):
+def _need_file(spec: AtmosphereSpec, source_label: str) -> Path:
     """The spec's ``file``, or an InputError naming ``atmosphere.file``."""
     if spec.file is None:
         raise InputError.single(source_label, "atmosphere.file", f"source {spec.source!r} needs a file")
     return spec.file
 
 
-def _need_time(spec: AtmosphereSpec, source_label: str):
+def _need_time(spec: AtmosphereSpec, source_label: str) -> datetime:
     """The spec's ``time``, or an InputError naming ``atmosphere.time``."""
     if spec.time is None:
         raise InputError.single(source_label, "atmosphere.time", f"source {spec.source!r} needs a time")
@@ -94,6 +98,23 @@ def _build_era5(spec: AtmosphereSpec, site: Site, source_label: str) -> Atmosphe
     return read_era5(_need_file(spec, source_label), _need_time(spec, source_label), site)
 
 
+def _build_metoffice(spec: AtmosphereSpec, site: Site, source_label: str) -> AtmosphereTable:
+    """The six xconv NetCDF files of manual §2.1 (``files = {u, v, p_rho, ...}``) at the site."""
+    if not isinstance(spec.files, dict):
+        raise InputError.single(
+            source_label, "atmosphere.files",
+            "source 'metoffice' needs files = { u, v, p_rho, p_theta, p_surface, temperature }",
+        )
+    return read_metoffice(spec.files, _need_time(spec, source_label), site)
+
+
+def _build_pp(spec: AtmosphereSpec, site: Site, source_label: str) -> AtmosphereTable:
+    """Met Office PP files (``files = [...]``), fields found by STASH code, at the site."""
+    if not isinstance(spec.files, (tuple, list)) or not spec.files:
+        raise InputError.single(source_label, "atmosphere.files", "source 'pp' needs files = [ ... ] (PP paths)")
+    return read_pp_atmosphere(tuple(spec.files), _need_time(spec, source_label), site)
+
+
 #: Source name (``[atmosphere] source``) → builder. Literal on purpose (STYLE §8).
 BUILDERS: dict[str, Builder] = {
     "isa": _build_isa,
@@ -102,10 +123,8 @@ BUILDERS: dict[str, Builder] = {
     "sounding": _build_sounding,
     "era5": _build_era5,
     # --- Met Office sources: owned by the Met Office reader developer. --------------
-    # Add here, e.g.
-    #   "metoffice": _build_metoffice,  # rocketsim.formats.metoffice.read_metoffice(files, time, site)
-    #   "pp": _build_pp,                # rocketsim.formats.pp.read_pp_atmosphere(files, time, site)
-    # with small adapters like _build_era5 above (check files/time, then call the reader).
+    "metoffice": _build_metoffice,
+    "pp": _build_pp,
     # ---------------------------------------------------------------------------------
 }
 
