@@ -98,8 +98,9 @@ def shell_of_revolution(mass: float, x: np.ndarray, r: np.ndarray) -> PartInerti
     """Thin shell of uniform areal density over the profile r(x) (x ascending, m).
 
     The surface is split into conical frusta; each frustum's mass is proportional to its
-    slant area π(r₁ + r₂)·ℓ and is treated as a ring at its mid-point: own roll m r², own
-    pitch m r²/2 (a ring about a diameter), plus the parallel-axis term.
+    slant area π(r₁ + r₂)·ℓ and is treated as a short band at its mid-point: own roll m r²,
+    own pitch m (r²/2 + Δx²/12) (a ring about a diameter plus its axial spread), plus the
+    parallel-axis term.
     """
     slant = np.hypot(np.diff(x), np.diff(r))
     r_mid = 0.5 * (r[1:] + r[:-1])
@@ -111,7 +112,7 @@ def shell_of_revolution(mass: float, x: np.ndarray, r: np.ndarray) -> PartInerti
     dm = mass * area / total_area
     cg = float(np.dot(dm, x_mid) / mass) if mass > 0 else float(np.dot(area, x_mid) / total_area)
     i_roll = float(np.dot(dm, r_mid**2))
-    i_pitch = float(np.dot(dm, r_mid**2 / 2.0 + (x_mid - cg) ** 2))
+    i_pitch = float(np.dot(dm, r_mid**2 / 2.0 + np.diff(x) ** 2 / 12.0 + (x_mid - cg) ** 2))
     return PartInertia(mass, cg, i_pitch, i_roll)
 
 
