@@ -156,6 +156,9 @@ def _column(role: str, snaps: list[FieldSnapshot], time: datetime, site: Site) -
     for s in snaps:
         if s.data.ndim != 3 or s.data.shape != shape:
             raise InputError.single(s.source, role, f"field shape {s.data.shape} differs from {shape}")
+        if shape[0] < 1 or shape[1:] != (np.size(s.grid.y_deg), np.size(s.grid.x_deg)):
+            raise InputError.single(s.source, role, f"field shape {shape} does not match its "
+                                                    f"{np.size(s.grid.y_deg)} y and {np.size(s.grid.x_deg)} x values")
     timed = [s for s in snaps if s.time is not None]
     if not timed:  # time-invariant (orography)
         return _Column(_bilinear(snaps[0], site), snaps[0])

@@ -177,21 +177,29 @@ def _read_role(role: str, path: Path, pole: tuple[float, float] | None) -> list[
     name = path.name
     try:
         ds = netCDF4.Dataset(path, "r")
-    except (OSError, ValueError) as exc:
+    except (OSError, ValueError, RuntimeError) as exc:
         raise InputError.single(name, role, f"cannot open as NetCDF: {exc}") from None
     with ds:
-        var = _find_variable(ds, role, name)
-        kinds = _classify(ds, var, name, role)
-        order = [kinds[k] for k in ("t", "z", "y", "x") if k in kinds]
-        data = np.ma.filled(np.ma.asarray(var[:], dtype=float), np.nan)
-        data = np.transpose(data, [var.dimensions.index(d) for d in order])
-        if "z" not in kinds:
-            data = data[:, np.newaxis]
-        data = np.where(np.abs(data) >= 1e29, np.nan, data)
-        grid = HorizontalGrid(np.asarray(ds.variables[kinds["x"]][:], dtype=float),
-                              np.asarray(ds.variables[kinds["y"]][:], dtype=float), *_pole(ds, var, pole))
-        a, b = _hybrid_terms(ds, kinds.get("z"), data.shape[1])
-        times = _times(ds, kinds["t"], name, role)
+        try:
+            return _snapshots(ds, role, name, pole)
+        except (ValueError, TypeError, RuntimeError, AttributeError) as exc:  # undecodable contents
+            raise InputError.single(name, role, f"cannot read the data: {exc}") from None
+
+
+def _snapshots(ds: netCDF4.Dataset, role: str, name: str, pole: tuple[float, float] | None) -> list[FieldSnapshot]:
+    """The snapshots of an open file (see :func:`_read_role`)."""
+    var = _find_variable(ds, role, name)
+    kinds = _classify(ds, var, name, role)
+    order = [kinds[k] for k in ("t", "z", "y", "x") if k in kinds]
+    data = np.ma.filled(np.ma.asarray(var[:], dtype=float), np.nan)
+    data = np.transpose(data, [var.dimensions.index(d) for d in order])
+    if "z" not in kinds:
+        data = data[:, np.newaxis]
+    data = np.where(np.abs(data) >= 1e29, np.nan, data)
+    grid = HorizontalGrid(np.asarray(ds.variables[kinds["x"]][:], dtype=float),
+                          np.asarray(ds.variables[kinds["y"]][:], dtype=float), *_pole(ds, var, pole))
+    a, b = _hybrid_terms(ds, kinds.get("z"), data.shape[1])
+    times = _times(ds, kinds["t"], name, role)
     if len(times) != data.shape[0]:
         raise InputError.single(name, role, f"{len(times)} times but {data.shape[0]} time steps of data")
     return [FieldSnapshot(role, name, None if role == "orography" else t, data[k], grid, a, b)

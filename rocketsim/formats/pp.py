@@ -246,7 +246,8 @@ def _decode_data(payload: memoryview, header: dict[str, float], order: str, name
         data = body[:rows * cols].view(f"{order}{kind}").reshape(rows, cols)
         if kind == "i4":
             return data.astype(np.int32), extra
-        data = data.astype(float)
+        with np.errstate(invalid="ignore"):  # signalling NaNs in corrupt files
+            data = data.astype(float)
         data[data == np.float32(header["BMDI"])] = np.nan
     if header["BDATUM"] != 0.0:
         data = data + header["BDATUM"]

@@ -196,3 +196,22 @@ def test_errors(tmp_path: Path) -> None:
         read_metoffice({**files, "temperature": holes}, when, site)
     with pytest.raises(InputError, match="latitude and longitude"):
         read_metoffice(files, when, Site())
+
+
+def test_registered_in_build_atmosphere(tmp_path: Path) -> None:
+    from rocketsim.atmosphere.build import build_atmosphere
+    from rocketsim.mission.model import AtmosphereSpec
+
+    files = _write_set(tmp_path)
+    spec = AtmosphereSpec(source="metoffice", files=files, time=datetime(2004, 6, 8, 3, 0))
+    table = build_atmosphere(spec, _site())
+    assert table.altitude_m[0] == pytest.approx(PAD)  # build.py continues down to the pad
+    for z in PAD + H_THETA:
+        assert np.any(np.isclose(table.altitude_m, z, atol=1e-3))
+    assert table.altitude_m[-1] > 80_000.0  # ISA continuation above the model top
+    with pytest.raises(InputError, match="atmosphere.files"):
+        build_atmosphere(AtmosphereSpec(source="metoffice", files=(files["u"],), time=spec.time), _site())
+    with pytest.raises(InputError, match="atmosphere.time"):
+        build_atmosphere(AtmosphereSpec(source="metoffice", files=files), _site())
+    with pytest.raises(InputError, match="atmosphere.files"):
+        build_atmosphere(AtmosphereSpec(source="pp", files=files, time=spec.time), _site())

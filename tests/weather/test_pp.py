@@ -302,3 +302,17 @@ def test_fuzz_mutated_real_files(reference: Path, tmp_path: Path, which: str,
             _ = (f.validity_time, f.reference_time)  # decode or raise InputError
     except InputError:
         pass
+
+
+def test_registered_in_build_atmosphere(reference: Path, tmp_path: Path) -> None:
+    from rocketsim.atmosphere.build import build_atmosphere
+    from rocketsim.mission.model import AtmosphereSpec
+
+    colpex_path = _pp(reference, "small_colpex_theta_p_alt.pp")
+    colpex = read_pp(colpex_path)
+    winds = _colpex_winds(tmp_path, colpex, 7.0, -3.0)
+    spec = AtmosphereSpec(source="pp", files=(colpex_path, winds), time=datetime(2009, 9, 9, 22, 10))
+    table = build_atmosphere(spec, _colpex_site(colpex, altitude=300.0))
+    assert table.altitude_m[0] == pytest.approx(300.0)  # extended down to the pad by build.py
+    assert table.altitude_m[-1] > 80_000.0
+    assert np.any(np.isclose(table.altitude_m, 412.39, atol=0.02))
