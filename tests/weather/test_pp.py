@@ -316,3 +316,22 @@ def test_registered_in_build_atmosphere(reference: Path, tmp_path: Path) -> None
     assert table.altitude_m[0] == pytest.approx(300.0)  # extended down to the pad by build.py
     assert table.altitude_m[-1] > 80_000.0
     assert np.any(np.isclose(table.altitude_m, 412.39, atol=0.02))
+
+
+def test_wgdos_bitmaps_by_hand() -> None:
+    """A hand-made WGDOS row with both bitmaps (the samples have neither MDI nor zero maps
+    with missing points): values [missing, 0, 10+0.5·3, 10+0.5·0, 10+0.5·7]."""
+    from rocketsim.formats.wgdos import decode_wgdos, ibm_to_float
+
+    assert ibm_to_float(np.array([0x41A00000, 0xC1A00000, 0], dtype=np.uint32)).tolist() == [10.0, -10.0, 0.0]
+    bitmaps = 0b10000_10111 << 22  # MDI map (1 = missing), then zeros map (0 = zero)
+    packed = 0b011_000_111 << 23  # three 3-bit integers
+    words = np.array([7, 0xFFFFFFFF, (5 << 16) | 1, 0x41A00000, (0xA3 << 16) | 2, bitmaps, packed, 0],
+                     dtype=np.uint32)  # trailing pad word after the stream, as LBLREC allows
+    out = decode_wgdos(words, rows=1, cols=5)
+    np.testing.assert_array_equal(out, [[np.nan, 0.0, 11.5, 10.0, 13.5]])
+    from rocketsim.formats.wgdos import WgdosError
+    bad = words.copy()
+    bad[4] = (0xA3 << 16) | 3  # row claims one word more than its bitmaps and data need
+    with pytest.raises(WgdosError):
+        decode_wgdos(bad, rows=1, cols=5)
