@@ -1,0 +1,34 @@
+"""Flight events as data (STYLE §7): what happened, when, and where."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+import numpy as np
+
+
+class EventKind(str, Enum):
+    """The events a flight records, in the order they usually happen."""
+
+    IGNITION = "ignition"
+    LIFTOFF = "liftoff"
+    RAIL_EXIT = "rail_exit"
+    BURNOUT = "burnout"
+    SEPARATION = "separation"
+    APOGEE = "apogee"
+    DROGUE = "drogue_deploy"
+    MAIN = "main_deploy"
+    GROUND = "ground"
+    ABORT = "abort"
+
+
+@dataclass(frozen=True, eq=False)
+class Event:
+    """``kind`` at flight time ``time_s`` (s), position (m, world frame) and velocity (m/s)."""
+
+    kind: EventKind
+    time_s: float
+    position: np.ndarray
+    velocity: np.ndarray
+    note: str = ""

@@ -1,0 +1,93 @@
+"""``fly(mission) -> FlightResult``: the toolbox's ``rocketflight`` (manual §3.1) as a function.
+
+Builds the configurations and the atmosphere from the mission, flies them, and returns an
+immutable result; nothing is printed or written. Staged missions go through
+:mod:`rocketsim.flight.staged`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rocketsim.atmosphere.build import build_atmosphere
+from rocketsim.atmosphere.table import AtmosphereTable
+from rocketsim.flight.frames import launch_quaternion, rail_direction
+from rocketsim.flight.inputs import NOMINAL, Perturbation
+from rocketsim.flight.legs import Leg, fly_leg, initial_state
+from rocketsim.mission.model import Mission, Site
+from rocketsim.rocket.configuration import single_stage_configuration
+
+
+@dataclass(frozen=True, eq=False)
+class FlightResult:
+    """A whole flight: its legs (one for a single stage; ``combined``, ``upper``,
+    ``booster`` for two stages), the atmosphere it flew through, and any warnings.
+
+    ``abort`` names what stopped the flight early (None when every leg landed).
+    """
+
+    mission_name: str
+    legs: tuple[Leg, ...]
+    atmosphere: AtmosphereTable
+    site: Site
+    declination_deg: float
+    bearing_deg: float
+    ballistic_failure: bool
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def abort(self) -> str | None:
+        """The first leg's abort cause, or None."""
+        return next((f"{leg.name}: {leg.abort}" for leg in self.legs if leg.abort), None)
+
+    @property
+    def is_staged(self) -> bool:
+        """True when the flight has separate upper and booster legs."""
+        return len(self.legs) > 1
+
+    def leg(self, name: str) -> Leg:
+        """The leg called ``name``."""
+        for leg in self.legs:
+            if leg.name == name:
+                return leg
+        raise KeyError(name)
+
+
+def mission_atmosphere(mission: Mission) -> AtmosphereTable:
+    """The atmosphere table the mission's ``[atmosphere]`` produces."""
+    return build_atmosphere(mission.atmosphere, mission.launch.site, mission.source_label)
+
+
+def fly(
+    mission: Mission,
+    *,
+    ballistic_failure: bool = False,
+    perturbation: Perturbation = NOMINAL,
+    atmosphere: AtmosphereTable | None = None,
+    declination_deg: float | None = None,
+    bearing_deg: float | None = None,
+    tolerance: float = 1.0,
+) -> FlightResult:
+    """Simulate the mission's flight and recovery.
+
+    ``atmosphere`` replaces the mission's own (Monte Carlo passes perturbed winds);
+    ``declination_deg``/``bearing_deg`` replace the rail setting (delivery);
+    ``tolerance`` scales the integrator's error tolerances.
+    """
+    if atmosphere is None:
+        atmosphere = mission_atmosphere(mission)
+    launch = mission.launch
+    dec = launch.declination if declination_deg is None else declination_deg
+    bea = launch.bearing if bearing_deg is None else bearing_deg
+    if mission.is_staged:
+        from rocketsim.flight.staged import fly_staged
+
+        legs, warnings = fly_staged(mission, atmosphere, dec, bea, ballistic_failure, perturbation, tolerance)
+    else:
+        config = single_stage_configuration(mission)
+        leg, warnings = fly_leg(
+            "main", config, atmosphere, launch.site.altitude, 0.0, initial_state(launch_quaternion(dec, bea)),
+            launch.rail_length, rail_direction(dec, bea), ballistic_failure, perturbation, tolerance,
+        )
+        legs = (leg,)
+    return FlightResult(mission.name, tuple(legs), atmosphere, launch.site, dec, bea, ballistic_failure, tuple(warnings))

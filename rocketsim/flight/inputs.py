@@ -1,0 +1,122 @@
+"""Pack a configuration, the atmosphere and the launch into the kernel's plain arrays.
+
+:class:`KernelInputs` holds exactly what :func:`rocketsim.flight.integrator.integrate`
+reads. :class:`Perturbation` carries the Monte Carlo multipliers (manual Table 4); the
+default is the nominal flight.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from rocketsim.atmosphere.table import AtmosphereTable
+from rocketsim.flight import dynamics as d
+from rocketsim.rocket.configuration import Configuration
+
+G0 = 9.80665  # m/s², standard gravity (USSA 1976)
+R_EARTH = 6_371_008.8  # m, mean Earth radius (IUGG)
+
+
+@dataclass(frozen=True)
+class Perturbation:
+    """Multipliers and offsets one Monte Carlo run applies (1 / 0 = nominal).
+
+    ``xcp_shift_m`` moves the CP along the axis (m, + aft); ``drogue_mult`` and
+    ``main_mult`` scale the canopies' Cd·S.
+    """
+
+    cd_mult: float = 1.0
+    cna_mult: float = 1.0
+    xcp_shift_m: float = 0.0
+    thrust_mult: float = 1.0
+    drogue_mult: float = 1.0
+    main_mult: float = 1.0
+
+
+NOMINAL = Perturbation()
+
+
+@dataclass(frozen=True, eq=False)
+class KernelInputs:
+    """Arrays for the compiled integrator (see ``rocketsim.flight.dynamics`` layout)."""
+
+    params: np.ndarray
+    timetable: np.ndarray
+    drag_alpha: np.ndarray
+    drag_logre: np.ndarray
+    drag_cd: np.ndarray
+    mach_cd: np.ndarray
+    mach_cd_on: np.ndarray
+    atmos: np.ndarray
+
+    def with_params(self, **changes: float) -> "KernelInputs":
+        """A copy with some parameter slots changed, e.g. ``with_params(ON_RAIL=0.0)``."""
+        p = self.params.copy()
+        for key, value in changes.items():
+            p[getattr(d, "P_" + key)] = value
+        return replace(self, params=p)
+
+
+def _mach_table(rows: tuple[tuple[float, float], ...] | None) -> np.ndarray:
+    if not rows:
+        return np.zeros((1, 2))
+    return np.ascontiguousarray(np.array(rows, dtype=float))
+
+
+def kernel_inputs(
+    config: Configuration,
+    atmosphere: AtmosphereTable,
+    site_altitude: float,
+    rail_length: float,
+    rail_direction: np.ndarray,
+    perturbation: Perturbation = NOMINAL,
+    rail_origin: np.ndarray | None = None,
+) -> KernelInputs:
+    """Everything the 6-DOF kernel needs for ``config``; the rail starts at ``rail_origin``
+    (default the pad, the world origin)."""
+    p = np.zeros(d.N_PARAMS)
+    p[d.P_AREF] = config.reference_area
+    p[d.P_LREF] = config.length
+    p[d.P_CNA] = config.cna * perturbation.cna_mult
+    p[d.P_XCP] = config.xcp + perturbation.xcp_shift_m
+    p[d.P_CNA_SPREAD] = config.cna_spread * perturbation.cna_mult
+    p[d.P_THRUST_MULT] = perturbation.thrust_mult
+    p[d.P_T_IGNITION] = config.ignition_time
+    p[d.P_SITE_ALT] = site_altitude
+    p[d.P_RAIL_LEN] = rail_length
+    p[d.P_RAIL_DIR : d.P_RAIL_DIR + 3] = rail_direction
+    if rail_origin is not None:
+        p[d.P_RAIL_ORIGIN : d.P_RAIL_ORIGIN + 3] = rail_origin
+    p[d.P_ON_RAIL] = 1.0 if rail_length > 0 else 0.0
+    aero = config.aero
+    if aero.cd is not None:
+        p[d.P_DRAG_MODE] = 1.0
+        p[d.P_CD_CONST] = aero.cd
+    elif aero.cd_mach:
+        p[d.P_DRAG_MODE] = 2.0
+    p[d.P_CD_MULT] = perturbation.cd_mult
+    p[d.P_G0] = G0
+    p[d.P_R_EARTH] = R_EARTH
+    return KernelInputs(
+        params=p,
+        timetable=config.timetable.as_matrix(),
+        drag_alpha=np.ascontiguousarray(config.drag.alpha_rad, dtype=float),
+        drag_logre=np.ascontiguousarray(np.log10(config.drag.reynolds), dtype=float),
+        drag_cd=np.ascontiguousarray(config.drag.cd, dtype=float),
+        mach_cd=_mach_table(aero.cd_mach),
+        mach_cd_on=_mach_table(aero.cd_mach_power_on),
+        atmos=np.ascontiguousarray(atmosphere.as_matrix()),
+    )
+
+
+def vacuum_like(inputs: KernelInputs) -> KernelInputs:
+    """Inputs with drag and normal force switched off (for analytic checks)."""
+    return inputs.with_params(DRAG_MODE=1.0, CD_CONST=0.0, CNA=0.0, CNA_SPREAD=0.0)
+
+
+def burn_end_time(config: Configuration) -> float:
+    """Flight time at which this configuration's motor burns out (its ignition if none)."""
+    return config.ignition_time + float(config.timetable.time_s[-1])
+

@@ -1,0 +1,245 @@
+"""Fly one configuration from a given state to the ground: rail, ascent, recovery.
+
+A :class:`Leg` is one configuration's whole trajectory as a tuple of segments plus its
+events. ``fly_leg`` strings the phases together the way the toolbox's ``rocketflight``
+does (manual §3.1), with events found to the root: rail exit, apogee, drogue at apogee,
+main at ``main_altitude`` above the pad, ground contact at the pad's altitude.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocketsim.atmosphere.table import AtmosphereTable
+from rocketsim.flight import integrator as ig
+from rocketsim.flight.events import Event, EventKind
+from rocketsim.flight.inputs import NOMINAL, KernelInputs, Perturbation, burn_end_time, kernel_inputs
+from rocketsim.flight.phases import Segment, descent_inputs, rigid_body, under_canopy
+from rocketsim.rocket.configuration import Configuration
+
+#: Longest a single phase may last before the flight is declared failed, s.
+MAX_PHASE_S = 3600.0
+
+
+@dataclass(frozen=True, eq=False)
+class Leg:
+    """One configuration's flight: its segments in time order and its events.
+
+    ``abort`` is None for a flight that reached the ground (or its planned end), else the
+    cause in words; the segments flown until then are kept.
+    """
+
+    name: str
+    config: Configuration
+    segments: tuple[Segment, ...]
+    events: tuple[Event, ...]
+    abort: str | None = None
+
+    def event(self, kind: EventKind) -> Event | None:
+        """The first event of ``kind``, or None."""
+        return next((e for e in self.events if e.kind == kind), None)
+
+    @property
+    def end_state(self) -> tuple[float, np.ndarray]:
+        """(time, state) at the end of the last segment."""
+        last = self.segments[-1]
+        return last.t_end, last.y_end
+
+
+def _event(kind: EventKind, segment: Segment, note: str = "") -> Event:
+    y = segment.y_end
+    if segment.kind == 3:
+        velocity = y[3:6] / segment.mass
+    else:
+        velocity = segment.velocity()[-1]
+    return Event(kind, segment.t_end, y[0:3].copy(), velocity, note)
+
+
+def _failure(segment: Segment, what: str) -> str | None:
+    if segment.status in (ig.STATUS_EVENT,):
+        return None
+    if segment.status == ig.STATUS_NON_FINITE:
+        return f"{what}: the state became non-finite at t = {segment.t_end:.3f} s"
+    if segment.status == ig.STATUS_MAX_STEPS:
+        return f"{what}: the integrator took too many steps (stopped at t = {segment.t_end:.3f} s)"
+    if segment.status == ig.STATUS_STEP_UNDERFLOW:
+        return f"{what}: the step size collapsed at t = {segment.t_end:.3f} s"
+    return f"{what}: no event after {segment.t_end - segment.t[0]:.0f} s"
+
+
+def initial_state(quaternion: np.ndarray) -> np.ndarray:
+    """6-DOF state at rest at the origin with the given attitude."""
+    y = np.zeros(13)
+    y[3:7] = quaternion
+    return y
+
+
+def mass_at(config: Configuration, t: float) -> float:
+    """Configuration mass at flight time t, kg (time table held outside its range)."""
+    tt = config.timetable
+    return float(np.interp(t - config.ignition_time, tt.time_s, tt.mass_kg))
+
+
+def ascend(
+    name: str,
+    config: Configuration,
+    inputs: KernelInputs,
+    t0: float,
+    y0: np.ndarray,
+    rail_length: float,
+    until: float | None = None,
+    tolerance: float = 1.0,
+) -> tuple[list[Segment], list[Event], str | None]:
+    """Rail (if any) then free flight to apogee, ground, or flight time ``until``.
+
+    Returns the segments, the events, and an abort cause (None when fine).
+    """
+    stops = tuple(s for s in (config.ignition_time, burn_end_time(config)) if s > t0)
+    segments: list[Segment] = []
+    events: list[Event] = []
+    t, y = t0, y0
+    if rail_length > 0:
+        t_end = max(burn_end_time(config), t0) + 2.0
+        if until is not None:
+            t_end = min(t_end, until)
+        rail = rigid_body("rail", inputs, t, y, t_end, [(ig.EVENT_RAIL_TRAVEL, rail_length, 1)], stops, tolerance)
+        segments.append(rail)
+        if rail.status != ig.STATUS_EVENT:
+            if until is not None and rail.t_end >= until:
+                return segments, events, None
+            thrust = float(np.max(config.timetable.thrust_n))
+            weight = config.liftoff_mass * 9.80665
+            cause = (f"never leaves the {rail_length:g} m rail (peak thrust {thrust:.0f} N against "
+                     f"a weight of {weight:.0f} N)") if rail.status == ig.STATUS_T_END else _failure(rail, "on the rail")
+            return segments, events, cause
+        events.append(_event(EventKind.RAIL_EXIT, rail))
+        t, y = rail.t_end, rail.y_end
+    free = inputs.with_params(ON_RAIL=0.0)
+    t_end = until if until is not None else t + MAX_PHASE_S
+    flight = rigid_body("ascent", free, t, y, t_end,
+                        [(ig.EVENT_VERTICAL_MOMENTUM, 0.0, -1), (ig.EVENT_ALTITUDE, 0.0, -1)], stops, tolerance)
+    segments.append(flight)
+    if flight.status == ig.STATUS_T_END and until is not None:
+        return segments, events, None
+    cause = _failure(flight, "in powered/coasting flight")
+    if cause:
+        return segments, events, cause
+    events.append(_event(EventKind.APOGEE if flight.end == 0 else EventKind.GROUND, flight))
+    return segments, events, None
+
+
+def _canopy_row(t_open: float, chute, multiplier: float) -> list[float]:
+    return [t_open, chute.lag, chute.cd_s * multiplier]
+
+
+def recover(
+    config: Configuration,
+    inputs: KernelInputs,
+    atmosphere: AtmosphereTable,
+    site_altitude: float,
+    t0: float,
+    y0: np.ndarray,
+    ballistic_failure: bool,
+    perturbation: Perturbation = NOMINAL,
+    tolerance: float = 1.0,
+) -> tuple[list[Segment], list[Event], str | None, list[str]]:
+    """From apogee (6-DOF state y0) to the ground: canopies per the recovery rules.
+
+    Drogue (or a single chute) at apogee, main at ``main_altitude`` m above the pad (at
+    apogee if that is lower than the main altitude); a main with no drogue waits for its
+    altitude in 6-DOF free fall; ballistic failure: no canopy, 6-DOF to the ground.
+    Returns segments, events, abort cause, warnings.
+    """
+    warnings: list[str] = []
+    chutes = config.parachutes
+    drogue = next((c for c in chutes if c.role == "drogue"), None)
+    main = next((c for c in chutes if c.role == "main"), None)
+    h_main = config.recovery.main_altitude
+    segments: list[Segment] = []
+    events: list[Event] = []
+    free = inputs.with_params(ON_RAIL=0.0)
+    if ballistic_failure or (drogue is None and main is None):
+        fall = rigid_body("ballistic", free, t0, y0, t0 + MAX_PHASE_S, [(ig.EVENT_ALTITUDE, 0.0, -1)], (), tolerance)
+        segments.append(fall)
+        cause = _failure(fall, "in ballistic descent")
+        if not cause:
+            events.append(_event(EventKind.GROUND, fall))
+        return segments, events, cause, warnings
+    apogee_z = float(y0[2])
+    rows: list[list[float]] = []
+    if drogue is not None:
+        rows.append(_canopy_row(t0, drogue, perturbation.drogue_mult))
+    main_pending = main is not None
+    if main is not None and (h_main >= apogee_z or (drogue is None and h_main <= 0.0)):
+        rows.append(_canopy_row(t0, main, perturbation.main_mult))
+        main_pending = False
+    if main_pending and h_main <= 0.0:
+        warnings.append(f"{config.name}: the main parachute never opens (main_altitude = 0 m); set [recovery] main_altitude")
+        main_pending = False
+    t, y6 = t0, y0
+    mass = mass_at(config, t0)
+    if not rows:  # only a main, waiting for its altitude: fall as a rigid body
+        fall = rigid_body("ballistic", free, t, y6, t + MAX_PHASE_S,
+                          [(ig.EVENT_ALTITUDE, h_main, -1), (ig.EVENT_ALTITUDE, 0.0, -1)], (), tolerance)
+        segments.append(fall)
+        cause = _failure(fall, "in free fall before the main")
+        if cause:
+            return segments, events, cause, warnings
+        t, y6 = fall.t_end, fall.y_end
+        rows.append(_canopy_row(t, main, perturbation.main_mult))
+        main_pending = False
+        events.append(_event(EventKind.MAIN, fall))
+    else:
+        events.append(_event(EventKind.DROGUE if drogue is not None else EventKind.MAIN, segments[-1] if segments else _point(t, y6, mass)))
+    y = np.concatenate([y6[0:3], y6[7:10]])
+    d_inputs = descent_inputs(atmosphere, site_altitude, mass)
+    while True:
+        ev = [(ig.EVENT_ALTITUDE, 0.0, -1)]
+        if main_pending:
+            ev.append((ig.EVENT_ALTITUDE, h_main, -1))
+        seg = under_canopy("drogue" if main_pending or drogue is not None and len(rows) == 1 else "main",
+                           d_inputs, np.array(rows), t, y, t + MAX_PHASE_S, ev, tolerance)
+        segments.append(seg)
+        cause = _failure(seg, "under canopy")
+        if cause:
+            return segments, events, cause, warnings
+        if seg.end == 0:
+            events.append(_event(EventKind.GROUND, seg))
+            return segments, events, None, warnings
+        t, y = seg.t_end, seg.y_end
+        rows.append(_canopy_row(t, main, perturbation.main_mult))
+        main_pending = False
+        events.append(_event(EventKind.MAIN, seg))
+
+
+def _point(t: float, y6: np.ndarray, mass: float) -> Segment:
+    y3 = np.concatenate([y6[0:3], y6[7:10]])[None, :]
+    return Segment("point", 3, np.array([t]), y3, ig.STATUS_EVENT, 0, mass=mass)
+
+
+def fly_leg(
+    name: str,
+    config: Configuration,
+    atmosphere: AtmosphereTable,
+    site_altitude: float,
+    t0: float,
+    y0: np.ndarray,
+    rail_length: float,
+    rail_direction: np.ndarray,
+    ballistic_failure: bool = False,
+    perturbation: Perturbation = NOMINAL,
+    tolerance: float = 1.0,
+) -> tuple[Leg, list[str]]:
+    """A configuration's whole flight from (t0, y0): ascent then recovery."""
+    inputs = kernel_inputs(config, atmosphere, site_altitude, rail_length, rail_direction, perturbation, y0[0:3])
+    segments, events, cause = ascend(name, config, inputs, t0, y0, rail_length, tolerance=tolerance)
+    warnings: list[str] = []
+    if cause is None and events and events[-1].kind == EventKind.APOGEE:
+        t, y = segments[-1].t_end, segments[-1].y_end
+        more, more_events, cause, warnings = recover(config, inputs, atmosphere, site_altitude, t, y,
+                                                     ballistic_failure, perturbation, tolerance)
+        segments += more
+        events += more_events
+    return Leg(name, config, tuple(segments), tuple(events), cause), warnings

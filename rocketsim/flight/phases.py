@@ -1,0 +1,141 @@
+"""One flight phase = one call of the compiled integrator, wrapped as a :class:`Segment`.
+
+These are the building blocks the manual's ``ascentcalc`` and ``descentcalc`` (§4, §8)
+stand for: a user chains them for flights the CLI does not cover (a three-stage rocket,
+a payload ejected mid-flight). Every function is pure: arrays in, a frozen Segment out.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rocketsim.atmosphere.table import AtmosphereTable
+from rocketsim.flight import dynamics as d
+from rocketsim.flight import integrator as ig
+from rocketsim.flight.inputs import G0, R_EARTH, KernelInputs
+
+#: Error tolerances (relative, and absolute per state component). Chosen so that a 10×
+#: tighter setting moves apogee and landing by < 0.1 % (tests/flight/test_convergence.py).
+RTOL = 1e-7
+ATOL_6DOF = np.array([1e-3] * 3 + [1e-8] * 4 + [1e-4] * 3 + [1e-7] * 3)
+ATOL_3DOF = np.array([1e-3] * 3 + [1e-4] * 3)
+MAX_STEPS = 200_000
+H_MAX_6DOF = 0.5   # s: keeps the step inside the fastest attitude dynamics of a flight
+H_MAX_3DOF = 2.0   # s: wind varies with altitude; events are located on the interpolant
+
+_NO_TABLE = np.zeros((1, 11))
+_NO_AXIS = np.zeros(1)
+_NO_GRID = np.zeros((1, 1))
+_NO_MACH = np.zeros((1, 2))
+_NO_CANOPY = np.zeros((0, 3))
+
+
+@dataclass(frozen=True, eq=False)
+class Segment:
+    """A stretch of flight: ``t`` (n,), states ``y`` (n, 13 or 6), how it ended.
+
+    ``kind`` 6 = rigid body (6-DOF), 3 = under canopy (3-DOF). ``end`` is the index of the
+    event row that stopped it (−1 when none did) and ``status`` the integrator's code.
+    """
+
+    name: str
+    kind: int
+    t: np.ndarray
+    y: np.ndarray
+    status: int
+    end: int
+    inputs: KernelInputs | None = None
+    canopies: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    mass: float = 0.0
+
+    @property
+    def t_end(self) -> float:
+        """Flight time of the last sample, s."""
+        return float(self.t[-1])
+
+    @property
+    def y_end(self) -> np.ndarray:
+        """State at the last sample."""
+        return self.y[-1].copy()
+
+    def velocity(self) -> np.ndarray:
+        """Ground velocity (n, 3) in m/s."""
+        if self.kind == 3:
+            return self.y[:, 3:6] / self.mass
+        dys, _ = self.diagnostics()
+        return dys[:, 0:3]
+
+    def diagnostics(self) -> tuple[np.ndarray, np.ndarray]:
+        """(derivatives, diagnostics) at each sample; columns as in ``rocketsim.flight.dynamics``."""
+        if self.kind == 6:
+            i = self.inputs
+            return ig.diagnostics(6, self.t, self.y, i.params, i.timetable, i.drag_alpha, i.drag_logre, i.drag_cd,
+                                  i.mach_cd, i.mach_cd_on, i.atmos, _NO_CANOPY)
+        p = self.inputs.params if self.inputs is not None else np.zeros(d.N_PARAMS)
+        return ig.diagnostics(3, self.t, self.y, p, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID, _NO_MACH, _NO_MACH,
+                              self.inputs.atmos, self.canopies)
+
+
+def _events(rows: list[tuple[int, float, int]]) -> np.ndarray:
+    return np.array(rows, dtype=float).reshape(-1, 3)
+
+
+def rigid_body(
+    name: str,
+    inputs: KernelInputs,
+    t0: float,
+    y0: np.ndarray,
+    t_end: float,
+    events: list[tuple[int, float, int]],
+    stops: tuple[float, ...] = (),
+    tolerance: float = 1.0,
+    h0: float = 0.01,
+) -> Segment:
+    """6-DOF flight from (t0, y0) until the first event in ``events`` or ``t_end``.
+
+    ``tolerance`` scales RTOL and ATOL (0.1 = ten times tighter).
+    """
+    i = inputs
+    t, y, status, end, _ = ig.integrate(
+        6, float(t0), np.ascontiguousarray(y0, dtype=float), float(t_end), h0, RTOL * tolerance, ATOL_6DOF * tolerance,
+        H_MAX_6DOF, _events(events), np.array(stops, dtype=float), i.params, i.timetable, i.drag_alpha, i.drag_logre,
+        i.drag_cd, i.mach_cd, i.mach_cd_on, i.atmos, _NO_CANOPY, MAX_STEPS,
+    )
+    return Segment(name, 6, t, y, int(status), int(end), inputs=inputs)
+
+
+def descent_inputs(atmosphere: AtmosphereTable | np.ndarray, site_altitude: float, mass: float) -> KernelInputs:
+    """Kernel inputs of a 3-DOF canopy phase: the atmosphere and the stage's mass."""
+    p = np.zeros(d.N_PARAMS)
+    p[d.P_MASS] = mass
+    p[d.P_SITE_ALT] = site_altitude
+    p[d.P_G0] = G0
+    p[d.P_R_EARTH] = R_EARTH
+    atmos = atmosphere.as_matrix() if isinstance(atmosphere, AtmosphereTable) else atmosphere
+    return KernelInputs(p, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID, _NO_MACH, _NO_MACH, np.ascontiguousarray(atmos))
+
+
+def under_canopy(
+    name: str,
+    inputs: KernelInputs,
+    canopies: np.ndarray,
+    t0: float,
+    y0: np.ndarray,
+    t_end: float,
+    events: list[tuple[int, float, int]],
+    tolerance: float = 1.0,
+) -> Segment:
+    """3-DOF descent from (t0, y0 = position and momentum) under ``canopies``.
+
+    ``canopies`` rows are (t_open, lag, Cd·S): see ``dynamics.canopy_drag_area``.
+    """
+    i = inputs
+    c = np.ascontiguousarray(np.asarray(canopies, dtype=float).reshape(-1, 3))
+    t, y, status, end, _ = ig.integrate(
+        3, float(t0), np.ascontiguousarray(y0, dtype=float), float(t_end), 0.05, RTOL * tolerance, ATOL_3DOF * tolerance,
+        H_MAX_3DOF, _events(events), np.zeros(0), i.params, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID, _NO_MACH,
+        _NO_MACH, i.atmos, c, MAX_STEPS,
+    )
+    return Segment(name, 3, t, y, int(status), int(end), inputs=inputs, canopies=c, mass=float(i.params[d.P_MASS]))

@@ -1,0 +1,99 @@
+"""Compiled look-ups into the precomputed tables the dynamics read (numba, ``cache=True``).
+
+All tables are plain float64 arrays whose first column is the abscissa, strictly
+increasing; look-ups interpolate linearly and hold the first/last row outside the range
+(manual §4: "INTAB1 … held constant outside the table").
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def segment(table: np.ndarray, x: float) -> int:
+    """Index i with table[i, 0] <= x < table[i+1, 0]; -1 before the table, n-1 after it."""
+    n = table.shape[0]
+    if x < table[0, 0]:
+        return -1
+    if x >= table[n - 1, 0]:
+        return n - 1
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if table[mid, 0] <= x:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+@njit(cache=True)
+def interp_row(table: np.ndarray, x: float, out: np.ndarray, slope: np.ndarray) -> None:
+    """Fill ``out[j]`` with column j+1 at ``x``, and ``slope[j]`` with its d/dx (0 outside)."""
+    n = table.shape[0]
+    m = table.shape[1] - 1
+    i = segment(table, x)
+    if i < 0 or i >= n - 1:
+        row = 0 if i < 0 else n - 1
+        for j in range(m):
+            out[j] = table[row, j + 1]
+            slope[j] = 0.0
+        return
+    dx = table[i + 1, 0] - table[i, 0]
+    w = (x - table[i, 0]) / dx
+    for j in range(m):
+        a = table[i, j + 1]
+        b = table[i + 1, j + 1]
+        out[j] = a + w * (b - a)
+        slope[j] = (b - a) / dx
+
+
+@njit(cache=True)
+def interp_column(table: np.ndarray, x: float, column: int) -> float:
+    """Column ``column`` of ``table`` at ``x`` (linear, held outside)."""
+    n = table.shape[0]
+    i = segment(table, x)
+    if i < 0:
+        return table[0, column]
+    if i >= n - 1:
+        return table[n - 1, column]
+    w = (x - table[i, 0]) / (table[i + 1, 0] - table[i, 0])
+    return table[i, column] + w * (table[i + 1, column] - table[i, column])
+
+
+@njit(cache=True)
+def _bracket(axis: np.ndarray, x: float) -> tuple:
+    n = axis.shape[0]
+    if x <= axis[0]:
+        return 0, 0.0
+    if x >= axis[n - 1]:
+        return n - 2, 1.0
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if axis[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    return lo, (x - axis[lo]) / (axis[lo + 1] - axis[lo])
+
+
+@njit(cache=True)
+def bilinear(x_axis: np.ndarray, y_axis: np.ndarray, grid: np.ndarray, x: float, y: float) -> float:
+    """Bilinear interpolation of ``grid[i, j]`` over (x_axis[i], y_axis[j]), clamped at the edges."""
+    if x_axis.shape[0] == 1 and y_axis.shape[0] == 1:
+        return grid[0, 0]
+    i, u = _bracket(x_axis, x) if x_axis.shape[0] > 1 else (0, 0.0)
+    j, v = _bracket(y_axis, y) if y_axis.shape[0] > 1 else (0, 0.0)
+    i1 = i + 1 if x_axis.shape[0] > 1 else i
+    j1 = j + 1 if y_axis.shape[0] > 1 else j
+    return (
+        (1.0 - u) * (1.0 - v) * grid[i, j]
+        + u * (1.0 - v) * grid[i1, j]
+        + (1.0 - u) * v * grid[i, j1]
+        + u * v * grid[i1, j1]
+    )

@@ -1,0 +1,120 @@
+"""A flying configuration and its derived tables (manual §1.2.2, INTAB1–3 and LengthAndArea).
+
+A :class:`Configuration` is everything the flight kernel needs about one rigid body that
+flies: its parts, its motor (if it burns in this configuration), the time table (INTAB1),
+the drag table (INTAB2), Barrowman CNa/Xcp (INTAB3), reference length and area, and its
+recovery. Each is a pure function of the stage data; :func:`build_configuration` is the
+only place they are put together. Staged missions derive their three configurations in
+:mod:`rocketsim.rocket.staging`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rocketsim.aero.barrowman import BarrowmanResult, barrowman
+from rocketsim.aero.datcom import DragTable, drag_table
+from rocketsim.mission.model import AeroOverrides, MassOverrides, Mission, Recovery
+from rocketsim.rocket import geometry
+from rocketsim.rocket.mass import MassProperties, airframe_mass_properties
+from rocketsim.rocket.motor import MotorMount
+from rocketsim.rocket.parts import Parachute, Part
+from rocketsim.rocket.timetable import TimeTable, time_table
+
+
+@dataclass(frozen=True, eq=False)
+class Configuration:
+    """One rigid body in flight with its derived tables (SI units, positions from the
+    front of this configuration's own nose tip frame as given by its parts)."""
+
+    name: str
+    parts: tuple[Part, ...]
+    mount: MotorMount | None
+    airframe: MassProperties
+    timetable: TimeTable
+    barrowman: BarrowmanResult
+    cna: float
+    xcp: float
+    cna_spread: float
+    drag: DragTable
+    aero: AeroOverrides
+    reference_area: float
+    reference_diameter: float
+    length: float
+    recovery: Recovery
+    ignition_time: float = 0.0
+
+    @property
+    def parachutes(self) -> tuple[Parachute, ...]:
+        """The configuration's canopies (drogue first)."""
+        chutes = [q for q in self.parts if isinstance(q, Parachute)]
+        return tuple(sorted(chutes, key=lambda c: 0 if c.role == "drogue" else 1))
+
+    @property
+    def liftoff_mass(self) -> float:
+        """Mass at the first row of the time table, kg."""
+        return float(self.timetable.mass_kg[0])
+
+    @property
+    def burnout_mass(self) -> float:
+        """Mass at the last row of the time table, kg."""
+        return float(self.timetable.mass_kg[-1])
+
+    def static_margin(self, cg: float) -> float:
+        """(Xcp − CG) / reference diameter, in calibres."""
+        return (self.xcp - cg) / self.reference_diameter
+
+
+def cna_spread(result: BarrowmanResult, xcp: float) -> float:
+    """Σ CNa_i (x_i − x_cp)² in m²: the pitch-damping sum beyond the single CP term.
+
+    Barrowman's damping sum about the CG is Σ CNa_i (x_i − x_cg)² = CNa (x_cp − x_cg)² +
+    Σ CNa_i (x_i − x_cp)² when x_cp is the CNa-weighted mean; the kernel's CP term carries
+    the first part, this the second (it does not depend on the CG).
+    """
+    return float(sum(c.cna * (c.xcp - xcp) ** 2 for c in result.components))
+
+
+def build_configuration(
+    name: str,
+    parts: tuple[Part, ...],
+    mount: MotorMount | None,
+    aero: AeroOverrides,
+    overrides: MassOverrides | None,
+    recovery: Recovery,
+    ignition_time: float = 0.0,
+) -> Configuration:
+    """Derive every table of one configuration from its parts (pure)."""
+    airframe = airframe_mass_properties(parts, overrides)
+    table = time_table(airframe, mount)
+    result = barrowman(parts)
+    cna = aero.cna if aero.cna is not None else result.cna
+    xcp = aero.xcp if aero.xcp is not None else result.xcp
+    spread = cna_spread(result, result.xcp)
+    if aero.cna is not None and result.cna > 0:
+        spread *= aero.cna / result.cna
+    d_ref = geometry.max_diameter(parts)
+    return Configuration(
+        name=name,
+        parts=tuple(parts),
+        mount=mount,
+        airframe=airframe,
+        timetable=table,
+        barrowman=result,
+        cna=cna,
+        xcp=xcp,
+        cna_spread=spread,
+        drag=drag_table(parts),
+        aero=aero,
+        reference_area=geometry.reference_area(parts),
+        reference_diameter=d_ref,
+        length=geometry.total_length(parts),
+        recovery=recovery,
+        ignition_time=ignition_time,
+    )
+
+
+def single_stage_configuration(mission: Mission) -> Configuration:
+    """The configuration of a single-stage mission."""
+    stage = mission.stages[0]
+    return build_configuration(stage.name, stage.parts, stage.motor, stage.aero, stage.overrides, stage.recovery)
