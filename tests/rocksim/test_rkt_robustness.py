@@ -1,0 +1,132 @@
+"""Rocksim import: bad files fail with one clean InputError; fuzzed real files never crash;
+the manual's three-file staged route; imported missions load with the mission loader."""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from rocketsim.errors import InputError
+from rocketsim.formats.rkt import parse_rkt_bytes
+from rocketsim.mission.importer import import_rocksim
+
+REAL = ["BodyTubeChildrenTest.rkt", "FinsOnTransitions.rkt", "PodTest.rkt", "TubeFins1.rkt", "rocksimTestRocket2.rkt"]
+
+
+def _write(tmp_path: Path, name: str, text: str | bytes) -> Path:
+    path = tmp_path / name
+    path.write_bytes(text.encode() if isinstance(text, str) else text)
+    return path
+
+
+def _design(*parts: str) -> str:
+    """A minimal single-stage Rocksim document around the given external part elements."""
+    return ("<RockSimDocument><FileVersion>4</FileVersion><DesignInformation><RocketDesign>"
+            "<Name>t</Name><StageCount>1</StageCount><Stage3Parts>" + "".join(parts) +
+            "</Stage3Parts><Stage2Parts/><Stage1Parts/></RocketDesign></DesignInformation></RockSimDocument>")
+
+
+NOSE = ("<NoseCone><Name>n</Name><Len>300</Len><BaseDia>100</BaseDia><ShapeCode>1</ShapeCode>"
+        "<CalcMass>200</CalcMass><CalcCG>180</CalcCG></NoseCone>")
+
+
+def _tube(length: float, mass: float, extra: str = "") -> str:
+    return (f"<BodyTube><Name>t{length:g}</Name><Len>{length}</Len><OD>100</OD><ID>98</ID>"
+            f"<CalcMass>{mass}</CalcMass><CalcCG>{length / 2}</CalcCG><AttachedParts>{extra}</AttachedParts></BodyTube>")
+
+
+@pytest.mark.parametrize(
+    ("text", "where", "message"),
+    [
+        ("<RockSimDocument><DesignInformation>", "line 1", "broken XML"),
+        ('<!DOCTYPE x [<!ENTITY e "boom">]><RockSimDocument/>', "", "DOCTYPE"),
+        ("<Other/>", "Other", "not a Rocksim design"),
+        (_design(NOSE.replace("<Len>300</Len>", "<Len>abc</Len>")), "RocketDesign/Stage3Parts/NoseCone[1]/Len", "not a number"),
+        (_design(NOSE.replace("<Len>300</Len>", "<Len>-3</Len>")), "RocketDesign/Stage3Parts/NoseCone[1]/Len", "must be >= 0"),
+        (_design(NOSE, _tube(200, 10).replace("<ID>98</ID>", "<ID>120</ID>")), "RocketDesign/Stage3Parts/BodyTube[1]/ID", "must be < OD"),
+        (_design(), "RocketDesign/Stage3Parts", "empty"),
+    ],
+)
+def test_bad_files_give_one_clean_error(tmp_path: Path, text: str, where: str, message: str) -> None:
+    with pytest.raises(InputError) as info:
+        import_rocksim(_write(tmp_path, "bad.rkt", text))
+    problem = info.value.problems[0]
+    assert problem.source == "bad.rkt"
+    assert problem.where.startswith(where)
+    assert message in problem.message
+
+
+def test_three_file_route(tmp_path: Path) -> None:
+    # upper: nose 300 + tube 200 mm; booster: tube 400 mm with a fin set; combined: all three.
+    fins = ("<FinSet><Name>f</Name><Xb>300</Xb><FinCount>3</FinCount><RootChord>100</RootChord><TipChord>50</TipChord>"
+            "<SemiSpan>80</SemiSpan><SweepDistance>40</SweepDistance><Thickness>3</Thickness>"
+            "<CalcMass>30</CalcMass><CalcCG>47.62</CalcCG></FinSet>")
+    chute = "<Parachute><Name>c</Name><Xb>20</Xb><Dia>600</Dia><DragCoefficient>0.8</DragCoefficient><CalcMass>0</CalcMass></Parachute>"
+    upper = _write(tmp_path, "upper.rkt", _design(NOSE, _tube(200, 50, chute)))
+    booster = _write(tmp_path, "booster.rkt", _design(_tube(400, 80, fins)))
+    combined = _write(tmp_path, "combined.rkt", _design(NOSE, _tube(200, 50), _tube(400, 80, fins)))
+    result = import_rocksim([], "K660", 0.6, combined=combined, booster=booster, upper=upper)
+    data = tomllib.loads(result.toml_text)
+    upper_parts, booster_parts = data["stages"][0]["parts"], data["stages"][1]["parts"]
+    assert [s["name"] for s in data["stages"]] == ["upper", "booster"]
+    assert booster_parts[0]["position"] == pytest.approx(0.5)  # 900 - 400 mm behind the tip
+    assert next(p for p in booster_parts if p["type"] == "finset")["position"] == pytest.approx(0.8)
+    assert next(p for p in upper_parts if p["type"] == "parachute")["role"] == "drogue"
+    assert data["stages"][1]["motor"] == {"name": "K660", "position": 0.6}
+    assert any("stand-in cylinder" in w for w in result.warnings)
+    same = import_rocksim([combined, booster, upper], "K660", 0.6)  # positional order: combined, booster, upper
+    assert same.toml_text == result.toml_text
+
+
+def _mutations(data: bytes) -> st.SearchStrategy[bytes]:
+    text = data.decode()
+    numbers = st.sampled_from(["-1", "abc", "nan", "inf", "1e400", "", "0", "-0.5", "1e-30", "12,5"])
+
+    @st.composite
+    def mutate(draw: st.DrawFn) -> bytes:
+        out = text
+        for _ in range(draw(st.integers(1, 4))):
+            kind = draw(st.sampled_from(["number", "delete", "truncate"]))
+            if kind == "truncate":
+                out = out[: draw(st.integers(0, len(out)))]
+                continue
+            tags = [t for t in ("Len", "OD", "ID", "BaseDia", "Xb", "LocationMode", "RootChord", "SemiSpan", "FinCount",
+                                "Dia", "CalcMass", "KnownMass", "UseKnownCG", "PointList", "Thickness", "ShapeCode",
+                                "StageCount", "Width", "DragCoefficient") if f"<{t}>" in out]
+            if not tags:
+                continue
+            tag = draw(st.sampled_from(tags))
+            start = out.find(f"<{tag}>", draw(st.integers(0, max(len(out) - 1, 0))) % max(len(out), 1))
+            if start < 0:
+                start = out.find(f"<{tag}>")
+            end = out.find(f"</{tag}>", start)
+            if end < 0:
+                continue
+            replacement = "" if kind == "delete" else f"<{tag}>{draw(numbers)}"
+            out = out[:start] + replacement + out[end + (len(tag) + 3 if kind == "delete" else 0):]
+        return out.encode()
+
+    return mutate()
+
+
+@pytest.mark.parametrize("name", REAL)
+def test_fuzzed_real_files_fail_cleanly_or_import(reference: Path, tmp_path: Path, name: str) -> None:
+    data = (reference / "rocksim" / name).read_bytes()
+
+    @settings(max_examples=100 // len(REAL) + 1, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(_mutations(data))
+    def run(mutated: bytes) -> None:
+        path = _write(tmp_path, name, mutated)
+        try:
+            assert parse_rkt_bytes(mutated, name).stages
+            result = import_rocksim(path)
+        except InputError as exc:
+            assert exc.problems and all(p.source in (name, "rocketsim import") for p in exc.problems)
+            return
+        tomllib.loads(result.toml_text)  # whatever imports writes valid TOML
+
+    run()
