@@ -130,3 +130,32 @@ def test_fuzzed_real_files_fail_cleanly_or_import(reference: Path, tmp_path: Pat
         tomllib.loads(result.toml_text)  # whatever imports writes valid TOML
 
     run()
+
+
+# FinsOnTransitions starts with a transition, not a nose cone; the mission loader requires a
+# nose (DESIGN §2 / manual §1.2.1), so that import is valid TOML but not a flyable mission.
+LOADABLE = ["BodyTubeChildrenTest.rkt", "PodFins.rkt", "PodTest.rkt", "TubeFins1.rkt", "TubeFins2.rkt"]
+
+
+@pytest.mark.parametrize("name", LOADABLE)
+def test_imported_mission_loads_unchanged(reference: Path, tmp_path: Path, name: str) -> None:
+    from rocketsim.mission.loader import load_mission
+
+    result = import_rocksim(reference / "rocksim" / name)
+    path = _write(tmp_path, "mission.toml", result.toml_text)
+    mission = load_mission(path)
+    assert [len(s.parts) for s in mission.stages] == [len(s.parts) for s in result.stages]
+
+
+def test_imported_staged_mission_loads(reference: Path, tmp_path: Path) -> None:
+    from rocketsim.formats.rkt import parse_rkt
+    from rocketsim.mission.loader import load_mission
+    from rocketsim.rocket.motor_library import find_motor
+
+    source = reference / "rocksim" / "rocksimTestRocket2.rkt"
+    bottom = parse_rkt(source).stages[-1]
+    motor = find_motor("H153")
+    result = import_rocksim(source, "H153", bottom.front + bottom.length - motor.length_m)
+    mission = load_mission(_write(tmp_path, "mission.toml", result.toml_text))
+    assert [s.name for s in mission.stages] == ["upper", "middle", "booster"]
+    assert mission.stages[-1].motor is not None
