@@ -15,7 +15,7 @@ from rocketsim.flight.frames import launch_quaternion, rail_direction
 from rocketsim.flight.inputs import NOMINAL, Perturbation
 from rocketsim.flight.legs import Leg, fly_leg, initial_state
 from rocketsim.mission.model import Mission, Site
-from rocketsim.rocket.configuration import single_stage_configuration
+from rocketsim.rocket.configuration import Configuration, single_stage_configuration
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,8 +58,29 @@ def mission_atmosphere(mission: Mission) -> AtmosphereTable:
     return build_atmosphere(mission.atmosphere, mission.launch.site, mission.source_label)
 
 
+@dataclass(frozen=True, eq=False)
+class PreparedMission:
+    """A mission with its derived tables built once, for many flights (Monte Carlo,
+    delivery): the configurations by name and the nominal atmosphere."""
+
+    mission: Mission
+    configurations: dict[str, Configuration]
+    atmosphere: AtmosphereTable
+
+
+def prepare(mission: Mission) -> PreparedMission:
+    """Build every configuration's tables and the atmosphere of ``mission`` (pure)."""
+    if mission.is_staged:
+        from rocketsim.rocket.staging import staged_configurations
+
+        configs = dict(staged_configurations(mission))
+    else:
+        configs = {"main": single_stage_configuration(mission)}
+    return PreparedMission(mission, configs, mission_atmosphere(mission))
+
+
 def fly(
-    mission: Mission,
+    mission: Mission | PreparedMission,
     *,
     ballistic_failure: bool = False,
     perturbation: Perturbation = NOMINAL,
@@ -72,19 +93,22 @@ def fly(
 
     ``atmosphere`` replaces the mission's own (Monte Carlo passes perturbed winds);
     ``declination_deg``/``bearing_deg`` replace the rail setting (delivery);
-    ``tolerance`` scales the integrator's error tolerances.
+    ``tolerance`` scales the integrator's error tolerances. Pass a
+    :class:`PreparedMission` to reuse derived tables across many flights.
     """
+    prepared = mission if isinstance(mission, PreparedMission) else prepare(mission)
+    mission = prepared.mission
     if atmosphere is None:
-        atmosphere = mission_atmosphere(mission)
+        atmosphere = prepared.atmosphere
     launch = mission.launch
     dec = launch.declination if declination_deg is None else declination_deg
     bea = launch.bearing if bearing_deg is None else bearing_deg
     if mission.is_staged:
         from rocketsim.flight.staged import fly_staged
 
-        legs, warnings = fly_staged(mission, atmosphere, dec, bea, ballistic_failure, perturbation, tolerance)
+        legs, warnings = fly_staged(prepared, atmosphere, dec, bea, ballistic_failure, perturbation, tolerance)
     else:
-        config = single_stage_configuration(mission)
+        config = prepared.configurations["main"]
         leg, warnings = fly_leg(
             "main", config, atmosphere, launch.site.altitude, 0.0, initial_state(launch_quaternion(dec, bea)),
             launch.rail_length, rail_direction(dec, bea), ballistic_failure, perturbation, tolerance,

@@ -1,0 +1,131 @@
+"""The figures of a flight that scripts rely on (DESIGN §3 ``summary.json`` keys).
+
+A pure function of a :class:`~rocketsim.flight.fly.FlightResult`; the JSON writer and
+the console table both read this dict, so they can never disagree.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from rocketsim.flight import dynamics as d
+from rocketsim.flight.events import EventKind
+from rocketsim.flight.frames import vector_to_bearing
+from rocketsim.flight.legs import Leg
+
+
+def _r(x: float, digits: int = 4) -> float:
+    return float(round(float(x), digits))
+
+
+def _peaks(legs: list[Leg]) -> dict[str, float]:
+    speed = mach = accel = 0.0
+    for leg in legs:
+        for seg in leg.segments:
+            if seg.kind != 6:
+                continue
+            _, diag = seg.diagnostics()
+            v = diag[:, d.D_VEL : d.D_VEL + 3]
+            a = diag[:, d.D_ACC : d.D_ACC + 3]
+            speed = max(speed, float(np.max(np.linalg.norm(v, axis=1))))
+            mach = max(mach, float(np.max(diag[:, d.D_MACH])))
+            accel = max(accel, float(np.max(np.linalg.norm(a, axis=1))))
+    return {"max_speed_mps": _r(speed, 3), "max_mach": _r(mach, 4), "max_acceleration_mps2": _r(accel, 3)}
+
+
+def _descent_rates(leg: Leg) -> dict[str, float]:
+    rates: dict[str, float] = {}
+    for seg in leg.segments:
+        if seg.kind == 3 and seg.name in ("drogue", "main"):
+            v = seg.y[-1, 3:6] / seg.mass
+            rates[seg.name] = _r(abs(v[2]), 3)
+    return rates
+
+
+def path_summary(name: str, legs: list[Leg], site_altitude: float, ballistic_failure: bool) -> dict[str, Any]:
+    """Per-flight keys for the path flown through ``legs`` in order (e.g. combined → upper)."""
+    events = [e for leg in legs for e in leg.events]
+
+    def first(kind: EventKind):
+        return next((e for e in events if e.kind == kind), None)
+
+    out: dict[str, Any] = {"name": name}
+    apogee = first(EventKind.APOGEE)
+    if apogee is not None:
+        out["apogee"] = {
+            "time_s": _r(apogee.time_s, 3),
+            "x_m": _r(apogee.position[0], 2),
+            "y_m": _r(apogee.position[1], 2),
+            "altitude_m": _r(apogee.position[2], 2),
+            "altitude_asl_m": _r(apogee.position[2] + site_altitude, 2),
+        }
+    ground = first(EventKind.GROUND)
+    if ground is not None:
+        bearing, distance = vector_to_bearing(ground.position)
+        out["landing"] = {
+            "time_s": _r(ground.time_s, 3),
+            "x_m": _r(ground.position[0], 2),
+            "y_m": _r(ground.position[1], 2),
+            "distance_m": _r(distance, 2),
+            "bearing_deg": _r(bearing, 2),
+            "speed_mps": _r(float(np.linalg.norm(ground.velocity)), 3),
+        }
+    rail = first(EventKind.RAIL_EXIT)
+    if rail is not None:
+        out["rail_exit"] = {"time_s": _r(rail.time_s, 4), "speed_mps": _r(float(np.linalg.norm(rail.velocity)), 3)}
+    out.update(_peaks(legs))
+    config = legs[0].config
+    out["static_margin_cal"] = _r(config.static_margin(float(config.timetable.cg_m[0])), 3)
+    out["static_margin_burnout_cal"] = _r(config.static_margin(float(config.timetable.cg_m[-1])), 3)
+    out["descent_rate_mps"] = _descent_rates(legs[-1])
+    out["ballistic_failure"] = ballistic_failure
+    out["events"] = [
+        {"event": e.kind.value, "time_s": _r(e.time_s, 4), "altitude_m": _r(e.position[2], 2)} for e in events
+    ]
+    out["abort"] = next((leg.abort for leg in legs if leg.abort), None)
+    return out
+
+
+def flight_summary(result) -> dict[str, Any]:
+    """``summary.json`` content of a flight (single- or two-stage)."""
+    site_alt = result.site.altitude
+    head = {
+        "mission": result.mission_name,
+        "declination_deg": _r(result.declination_deg, 4),
+        "bearing_deg": _r(result.bearing_deg, 4),
+        "warnings": list(result.warnings),
+    }
+    if not result.is_staged:
+        leg = result.legs[0]
+        body = path_summary(leg.config.name, [leg], site_alt, result.ballistic_failure)
+        body.pop("name")
+        return {**head, **body}
+    combined, upper, booster = (result.leg(n) for n in ("combined", "upper", "booster"))
+    stages = {
+        "upper": path_summary(upper.config.name, [combined, upper], site_alt, result.ballistic_failure),
+        "booster": path_summary(booster.config.name, [combined, booster], site_alt, result.ballistic_failure),
+    }
+    top = dict(stages["upper"])
+    top.pop("name")
+    top["static_margin_cal"] = path_summary("combined", [combined], site_alt, result.ballistic_failure)["static_margin_cal"]
+    sep = combined.event(EventKind.SEPARATION)
+    if sep is not None:
+        top["separation"] = {"time_s": _r(sep.time_s, 4), "altitude_m": _r(sep.position[2], 2),
+                             "speed_mps": _r(float(np.linalg.norm(sep.velocity)), 3)}
+    return {**head, **top, "stages": stages}
+
+
+def is_finite_summary(summary: dict[str, Any]) -> bool:
+    """True when every number in the summary is finite (a sanity check for writers)."""
+    def ok(v: Any) -> bool:
+        if isinstance(v, dict):
+            return all(ok(x) for x in v.values())
+        if isinstance(v, list):
+            return all(ok(x) for x in v)
+        if isinstance(v, float):
+            return math.isfinite(v)
+        return True
+    return ok(summary)
