@@ -23,12 +23,15 @@ R_EARTH = 6_371_008.8  # m, mean Earth radius (IUGG)
 class Perturbation:
     """Multipliers and offsets one Monte Carlo run applies (1 / 0 = nominal).
 
-    ``xcp_shift_m`` moves the CP along the axis (m, + aft); ``drogue_mult`` and
-    ``main_mult`` scale the canopies' Cd·S.
+    ``cp_arm_mult`` scales the static-margin arm (Xcp − CG at lift-off) of every
+    configuration, so one draw perturbs all stages alike and never flips the sign of the
+    margin; ``xcp_shift_m`` then moves the CP along the axis (m, + aft); ``drogue_mult``
+    and ``main_mult`` scale the canopies' Cd·S.
     """
 
     cd_mult: float = 1.0
     cna_mult: float = 1.0
+    cp_arm_mult: float = 1.0
     xcp_shift_m: float = 0.0
     thrust_mult: float = 1.0
     drogue_mult: float = 1.0
@@ -80,7 +83,8 @@ def kernel_inputs(
     p[d.P_AREF] = config.reference_area
     p[d.P_LREF] = config.length
     p[d.P_CNA] = config.cna * perturbation.cna_mult
-    p[d.P_XCP] = config.xcp + perturbation.xcp_shift_m
+    cg0 = float(config.timetable.cg_m[0])
+    p[d.P_XCP] = cg0 + (config.xcp - cg0) * perturbation.cp_arm_mult + perturbation.xcp_shift_m
     p[d.P_CNA_SPREAD] = config.cna_spread * perturbation.cna_mult
     p[d.P_THRUST_MULT] = perturbation.thrust_mult
     p[d.P_T_IGNITION] = config.ignition_time

@@ -117,6 +117,10 @@ def ascend(
         events.append(_event(EventKind.RAIL_EXIT, rail))
         t, y = rail.t_end, rail.y_end
     free = inputs.with_params(ON_RAIL=0.0)
+    if rail_length <= 0 and y[9] <= 0.0 and until is None:
+        # Already coming down (a stage separated after its apogee): apogee is now.
+        start = Segment("ascent", 6, np.array([t]), y[None, :].copy(), ig.STATUS_EVENT, 0, inputs=free)
+        return [start], [_event(EventKind.APOGEE, start)], None
     t_end = until if until is not None else t + MAX_PHASE_S
     flight = rigid_body("ascent", free, t, y, t_end,
                         [(ig.EVENT_VERTICAL_MOMENTUM, 0.0, -1), (ig.EVENT_ALTITUDE, 0.0, -1)], stops, tolerance)

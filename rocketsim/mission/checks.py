@@ -34,9 +34,8 @@ def physics_problems(stages: list[Stage], m: s.MissionSchema, source: str) -> li
     prefix = ["rocket"] if m.rocket is not None else [f"stages[{i}]" for i in range(len(stages))]
     all_parts = tuple(q for st in stages for q in st.parts)
     front, back = _body_extent(all_parts)
-    noses = [q for q in all_parts if isinstance(q, p.Nose)]
-    if not noses:
-        problems.append(Problem(source, f"{prefix[0]}.parts", "the rocket needs a nose cone (a part with type = \"nose\")"))
+    if front == float("inf") and any(st.parts for st in stages):
+        problems.append(Problem(source, f"{prefix[0]}.parts", "the rocket has no outer body: give a nose, a tube or a transition with surface = true"))
     for where, stage in zip(prefix, stages):
         problems += _stage_problems(stage, where, source, back)
     if m.staging is not None and m.stages:
@@ -98,10 +97,12 @@ def _fin_problems(fin: p.FinSet, path: str, source: str, parts: tuple[p.Part, ..
 
 
 def _staging_problems(stages: list[Stage], prefix: list[str], source: str) -> list[Problem]:
+    # An upper stage may reach into the booster (a dart's boattail in the interstage), but
+    # a lower stage's body cannot start ahead of the stage above it.
     problems: list[Problem] = []
     for upper, lower, where in zip(stages, stages[1:], prefix[1:]):
-        u_front, u_back = _body_extent(upper.parts)
+        u_front, _ = _body_extent(upper.parts)
         l_front, _ = _body_extent(lower.parts)
-        if l_front < u_back - 0.01:
-            problems.append(Problem(source, f"{where}.parts", f"this stage's body starts at {l_front:.3f} m, inside the stage above (which ends at {u_back:.3f} m); positions are from the nose tip of the stacked rocket"))
+        if l_front <= u_front:
+            problems.append(Problem(source, f"{where}.parts", f"this stage's body starts at {l_front:.3f} m, not aft of the stage above (which starts at {u_front:.3f} m); list stages top first, positions from the nose tip of the stacked rocket"))
     return problems
