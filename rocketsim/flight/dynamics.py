@@ -38,7 +38,7 @@ import numpy as np
 from numba import njit
 
 from rocketsim.aero.compressibility import drag_compressibility, normal_force_compressibility
-from rocketsim.flight.tables import bilinear, interp_column, interp_row
+from rocketsim.flight.tables import bilinear, interp_column, segment
 
 # Parameter vector layout of the 6-DOF phase.
 P_AREF = 0          # reference area, m²
@@ -103,29 +103,6 @@ def sutherland_viscosity(temperature: float) -> float:
 
 
 @njit(cache=True)
-def rotation(q0: float, q1: float, q2: float, q3: float, r: np.ndarray) -> None:
-    """Fill 3×3 ``r`` with R(q) for a unit, scalar-first quaternion (body→world)."""
-    r[0, 0] = 1.0 - 2.0 * (q2 * q2 + q3 * q3)
-    r[0, 1] = 2.0 * (q1 * q2 - q0 * q3)
-    r[0, 2] = 2.0 * (q1 * q3 + q0 * q2)
-    r[1, 0] = 2.0 * (q1 * q2 + q0 * q3)
-    r[1, 1] = 1.0 - 2.0 * (q1 * q1 + q3 * q3)
-    r[1, 2] = 2.0 * (q2 * q3 - q0 * q1)
-    r[2, 0] = 2.0 * (q1 * q3 - q0 * q2)
-    r[2, 1] = 2.0 * (q2 * q3 + q0 * q1)
-    r[2, 2] = 1.0 - 2.0 * (q1 * q1 + q2 * q2)
-
-
-@njit(cache=True)
-def _angle(v: np.ndarray, axis: np.ndarray) -> float:
-    speed = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-    if speed < 1e-12:
-        return 0.0
-    c = (v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2]) / speed
-    return math.acos(min(1.0, max(-1.0, c)))
-
-
-@njit(cache=True)
 def drag_coefficient(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, alpha, reynolds, mach, burning) -> float:
     """Axial drag coefficient for the current flow (see module docstring)."""
     mode = int(p[P_DRAG_MODE])
@@ -138,112 +115,143 @@ def drag_coefficient(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, al
     return bilinear(drag_alpha, drag_logre, drag_cd, alpha, log_re) * drag_compressibility(mach) * p[P_CD_MULT]
 
 
+@njit(cache=True, inline="always")
+def _cross(a0, a1, a2, b0, b1, b2):
+    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+
+
 @njit(cache=True)
 def evaluate6(t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, atmos) -> None:
-    """6-DOF derivative ``dy`` of state ``y`` at flight time ``t``; fills ``diag`` too."""
-    row = np.empty(10)
-    slope = np.empty(10)
-    tt = t - p[P_T_IGNITION]
-    interp_row(timetable, max(tt, 0.0), row, slope)
-    burning = tt >= 0.0 and tt < timetable[timetable.shape[0] - 1, 0]
-    thrust = row[0] * p[P_THRUST_MULT] if burning else 0.0
-    mass = row[1]
-    mdot = slope[1] if burning else 0.0
-    inertia = (row[2], row[3], row[4])
-    idot = (slope[2], slope[3], slope[4]) if burning else (0.0, 0.0, 0.0)
-    cg = row[8]
-    c_jd = row[9] if burning else 0.0
+    """6-DOF derivative ``dy`` of state ``y`` at flight time ``t``; fills ``diag`` too.
 
+    Written with scalars only (no temporary arrays): this is the innermost loop.
+    """
+    # --- time table (INTAB1) at the motor's own clock
+    tt = t - p[P_T_IGNITION]
+    n_rows = timetable.shape[0]
+    burning = tt >= 0.0 and tt < timetable[n_rows - 1, 0]
+    i = segment(timetable, max(tt, 0.0))
+    if i < 0 or i >= n_rows - 1:
+        k = 0 if i < 0 else n_rows - 1
+        w, j = 0.0, k
+        inv_dt = 0.0
+    else:
+        k, j = i, i + 1
+        inv_dt = 1.0 / (timetable[j, 0] - timetable[k, 0])
+        w = (max(tt, 0.0) - timetable[k, 0]) * inv_dt
+    thrust = (timetable[k, 1] + w * (timetable[j, 1] - timetable[k, 1])) * p[P_THRUST_MULT] if burning else 0.0
+    mass = timetable[k, 2] + w * (timetable[j, 2] - timetable[k, 2])
+    mdot = (timetable[j, 2] - timetable[k, 2]) * inv_dt if burning else 0.0
+    ixx = timetable[k, 3] + w * (timetable[j, 3] - timetable[k, 3])
+    iyy = timetable[k, 4] + w * (timetable[j, 4] - timetable[k, 4])
+    izz = timetable[k, 5] + w * (timetable[j, 5] - timetable[k, 5])
+    izz_dot = (timetable[j, 5] - timetable[k, 5]) * inv_dt if burning else 0.0
+    cg = timetable[k, 9] + w * (timetable[j, 9] - timetable[k, 9])
+    c_jd = timetable[k, 10] + w * (timetable[j, 10] - timetable[k, 10]) if burning else 0.0
+
+    # --- attitude: R(q) columns; the body axis is the third column
     qn = math.sqrt(y[3] * y[3] + y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
     q0, q1, q2, q3 = y[3] / qn, y[4] / qn, y[5] / qn, y[6] / qn
-    r = np.empty((3, 3))
-    rotation(q0, q1, q2, q3, r)
-    axis = np.array([r[0, 2], r[1, 2], r[2, 2]])
-    u = np.array([y[7] / mass, y[8] / mass, y[9] / mass])
+    r00 = 1.0 - 2.0 * (q2 * q2 + q3 * q3)
+    r01 = 2.0 * (q1 * q2 - q0 * q3)
+    r02 = 2.0 * (q1 * q3 + q0 * q2)
+    r10 = 2.0 * (q1 * q2 + q0 * q3)
+    r11 = 1.0 - 2.0 * (q1 * q1 + q3 * q3)
+    r12 = 2.0 * (q2 * q3 - q0 * q1)
+    r20 = 2.0 * (q1 * q3 - q0 * q2)
+    r21 = 2.0 * (q2 * q3 + q0 * q1)
+    r22 = 1.0 - 2.0 * (q1 * q1 + q2 * q2)
+    ax, ay, az = r02, r12, r22
+    ux, uy, uz = y[7] / mass, y[8] / mass, y[9] / mass
 
+    # --- atmosphere at the altitude above mean sea level
     altitude = y[2] + p[P_SITE_ALT]
-    atm = np.empty(5)
-    atm_slope = np.empty(5)
-    interp_row(atmos, altitude, atm, atm_slope)
-    wind = np.array([atm[0], atm[1], atm[2]])
-    rho = atm[3]
-    temperature = atm[4]
+    wx = interp_column(atmos, altitude, 1)
+    wy = interp_column(atmos, altitude, 2)
+    wz = interp_column(atmos, altitude, 3)
+    rho = interp_column(atmos, altitude, 4)
+    temperature = interp_column(atmos, altitude, 5)
     g = gravity(p[P_G0], p[P_R_EARTH], altitude)
 
     on_rail = p[P_ON_RAIL] > 0.5
     # Angular velocity ω = R I_b⁻¹ Rᵀ L (PHYSICS §1); zero while the rail holds attitude.
-    omega = np.zeros(3)
+    ox = oy = oz = 0.0
     if not on_rail:
-        lb = r.T @ np.array([y[10], y[11], y[12]])
-        omega = r @ np.array([lb[0] / inertia[0], lb[1] / inertia[1], lb[2] / inertia[2]])
+        lb0 = (r00 * y[10] + r10 * y[11] + r20 * y[12]) / ixx
+        lb1 = (r01 * y[10] + r11 * y[11] + r21 * y[12]) / iyy
+        lb2 = (r02 * y[10] + r12 * y[11] + r22 * y[12]) / izz
+        ox = r00 * lb0 + r01 * lb1 + r02 * lb2
+        oy = r10 * lb0 + r11 * lb1 + r12 * lb2
+        oz = r20 * lb0 + r21 * lb1 + r22 * lb2
 
-    v = u - wind
-    speed = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-    sound = math.sqrt(GAMMA_AIR * GAS_CONSTANT_AIR * temperature)
-    mach = speed / sound
+    vx, vy, vz = ux - wx, uy - wy, uz - wz
+    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+    mach = speed / math.sqrt(GAMMA_AIR * GAS_CONSTANT_AIR * temperature)
     reynolds = rho * speed * p[P_LREF] / sutherland_viscosity(temperature)
     qdyn = 0.5 * rho * speed * speed
-    alpha = _angle(v, axis)
+    cos_alpha = 1.0 if speed < 1e-12 else min(1.0, max(-1.0, (vx * ax + vy * ay + vz * az) / speed))
+    alpha = math.acos(cos_alpha)
 
+    # --- air velocity seen at the CP: V + ω × r_cp, r_cp = −(x_cp − x_cg)·axis
     lever = p[P_XCP] - cg
-    r_cp = -lever * axis
-    v_cp = v + np.cross(omega, r_cp)
-    speed_cp = math.sqrt(v_cp[0] ** 2 + v_cp[1] ** 2 + v_cp[2] ** 2)
-    alpha_cp = _angle(v_cp, axis)
+    cx, cy, cz = _cross(ox, oy, oz, -lever * ax, -lever * ay, -lever * az)
+    vcx, vcy, vcz = vx + cx, vy + cy, vz + cz
+    speed_cp = math.sqrt(vcx * vcx + vcy * vcy + vcz * vcz)
+    v_axial = vcx * ax + vcy * ay + vcz * az
+    alpha_cp = 0.0 if speed_cp < 1e-12 else math.acos(min(1.0, max(-1.0, v_axial / speed_cp)))
 
     cd = drag_coefficient(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, alpha, reynolds, mach, burning)
-    cos_alpha = math.cos(alpha)
-    force = (thrust - cd * qdyn * p[P_AREF] * cos_alpha) * axis
-    force[2] -= mass * g
+    axial = thrust - cd * qdyn * p[P_AREF] * cos_alpha
+    fx, fy, fz = axial * ax, axial * ay, axial * az - mass * g
 
-    torque = np.zeros(3)
+    tx = ty = tz = 0.0
     k_n = normal_force_compressibility(mach)
-    v_axial = v_cp[0] * axis[0] + v_cp[1] * axis[1] + v_cp[2] * axis[2]
-    v_perp = v_cp - v_axial * axis
-    perp = math.sqrt(v_perp[0] ** 2 + v_perp[1] ** 2 + v_perp[2] ** 2)
+    px_, py_, pz_ = vcx - v_axial * ax, vcy - v_axial * ay, vcz - v_axial * az
+    perp = math.sqrt(px_ * px_ + py_ * py_ + pz_ * pz_)
     if perp > 1e-12 and speed_cp > 1e-12:
         f_normal = p[P_CNA] * k_n * 0.5 * rho * speed_cp * speed_cp * p[P_AREF] * (perp / speed_cp)
-        normal = (-f_normal / perp) * v_perp
-        force += normal
-        torque += np.cross(r_cp, normal)
-    omega_axial = omega[0] * axis[0] + omega[1] * axis[1] + omega[2] * axis[2]
-    omega_perp = omega - omega_axial * axis
+        nx, ny, nz = -f_normal * px_ / perp, -f_normal * py_ / perp, -f_normal * pz_ / perp
+        fx, fy, fz = fx + nx, fy + ny, fz + nz
+        tx, ty, tz = _cross(-lever * ax, -lever * ay, -lever * az, nx, ny, nz)
+    omega_axial = ox * ax + oy * ay + oz * az
+    opx, opy, opz = ox - omega_axial * ax, oy - omega_axial * ay, oz - omega_axial * az
     damping = 0.5 * rho * speed * p[P_AREF] * p[P_CNA_SPREAD] * k_n + c_jd
-    torque -= damping * omega_perp
+    tx, ty, tz = tx - damping * opx, ty - damping * opy, tz - damping * opz
 
-    dp = force + mdot * u
+    dpx, dpy, dpz = fx + mdot * ux, fy + mdot * uy, fz + mdot * uz
     # About the axis the exhaust leaves with (about) the propellant's own roll angular
     # momentum, so the roll rate is not changed by the burn: L̇_axial = İzz·ω_axial.
     # Transverse: −C_jd ω⊥ above is the whole exhaust effect (see timetable docstring).
-    dl = torque + (idot[2] * omega_axial) * axis
+    roll = izz_dot * omega_axial
+    dlx, dly, dlz = tx + roll * ax, ty + roll * ay, tz + roll * az
     if on_rail:
-        d = np.array([p[P_RAIL_DIR], p[P_RAIL_DIR + 1], p[P_RAIL_DIR + 2]])
-        along = dp[0] * d[0] + dp[1] * d[1] + dp[2] * d[2]
-        u_along = u[0] * d[0] + u[1] * d[1] + u[2] * d[2]
-        if along <= 0.0 and u_along <= 1e-9:
+        dx, dyr, dz = p[P_RAIL_DIR], p[P_RAIL_DIR + 1], p[P_RAIL_DIR + 2]
+        along = dpx * dx + dpy * dyr + dpz * dz
+        if along <= 0.0 and ux * dx + uy * dyr + uz * dz <= 1e-9:
             along = 0.0  # the pad holds the rocket until the push up the rail wins
-        dp = along * d
-        force = dp - mdot * u
-        dl = np.zeros(3)
-        torque = np.zeros(3)
+        dpx, dpy, dpz = along * dx, along * dyr, along * dz
+        fx, fy, fz = dpx - mdot * ux, dpy - mdot * uy, dpz - mdot * uz
+        dlx = dly = dlz = 0.0
+        tx = ty = tz = 0.0
 
-    dy[0], dy[1], dy[2] = u[0], u[1], u[2]
+    dy[0], dy[1], dy[2] = ux, uy, uz
     # q̇ = ½ (0, ω) ⊗ q (PHYSICS §1).
-    dy[3] = -0.5 * (omega[0] * q1 + omega[1] * q2 + omega[2] * q3)
-    dy[4] = 0.5 * (q0 * omega[0] + omega[1] * q3 - omega[2] * q2)
-    dy[5] = 0.5 * (q0 * omega[1] + omega[2] * q1 - omega[0] * q3)
-    dy[6] = 0.5 * (q0 * omega[2] + omega[0] * q2 - omega[1] * q1)
-    for k in range(3):
-        dy[7 + k] = dp[k]
-        dy[10 + k] = dl[k]
-        diag[D_AXIS + k] = axis[k]
-        diag[D_VEL + k] = u[k]
-        diag[D_OMEGA + k] = omega[k]
-        diag[D_ACC + k] = force[k] / mass
-        diag[D_FORCE + k] = force[k]
-        diag[D_TORQUE + k] = torque[k]
-        diag[D_WIND + k] = wind[k]
-        diag[D_INERTIA + k] = inertia[k]
+    dy[3] = -0.5 * (ox * q1 + oy * q2 + oz * q3)
+    dy[4] = 0.5 * (q0 * ox + oy * q3 - oz * q2)
+    dy[5] = 0.5 * (q0 * oy + oz * q1 - ox * q3)
+    dy[6] = 0.5 * (q0 * oz + ox * q2 - oy * q1)
+    dy[7], dy[8], dy[9] = dpx, dpy, dpz
+    dy[10], dy[11], dy[12] = dlx, dly, dlz
+    if diag.shape[0] == 0:
+        return
+    diag[D_AXIS], diag[D_AXIS + 1], diag[D_AXIS + 2] = ax, ay, az
+    diag[D_VEL], diag[D_VEL + 1], diag[D_VEL + 2] = ux, uy, uz
+    diag[D_OMEGA], diag[D_OMEGA + 1], diag[D_OMEGA + 2] = ox, oy, oz
+    diag[D_ACC], diag[D_ACC + 1], diag[D_ACC + 2] = fx / mass, fy / mass, fz / mass
+    diag[D_FORCE], diag[D_FORCE + 1], diag[D_FORCE + 2] = fx, fy, fz
+    diag[D_TORQUE], diag[D_TORQUE + 1], diag[D_TORQUE + 2] = tx, ty, tz
+    diag[D_WIND], diag[D_WIND + 1], diag[D_WIND + 2] = wx, wy, wz
+    diag[D_INERTIA], diag[D_INERTIA + 1], diag[D_INERTIA + 2] = ixx, iyy, izz
     diag[D_ALPHA] = alpha
     diag[D_ALPHA_CP] = alpha_cp
     diag[D_LEVER] = lever
@@ -280,21 +288,25 @@ def evaluate3(t, y, dy, diag, p, canopies, atmos) -> None:
     """3-DOF derivative of a stage under canopy: drag −Cd·S·½ρ|V|V and gravity."""
     mass = p[P_MASS]
     altitude = y[2] + p[P_SITE_ALT]
-    atm = np.empty(5)
-    atm_slope = np.empty(5)
-    interp_row(atmos, altitude, atm, atm_slope)
+    wx = interp_column(atmos, altitude, 1)
+    wy = interp_column(atmos, altitude, 2)
+    wz = interp_column(atmos, altitude, 3)
+    rho = interp_column(atmos, altitude, 4)
     u0, u1, u2 = y[3] / mass, y[4] / mass, y[5] / mass
-    v0, v1, v2 = u0 - atm[0], u1 - atm[1], u2 - atm[2]
+    v0, v1, v2 = u0 - wx, u1 - wy, u2 - wz
     speed = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
-    k = 0.5 * atm[3] * speed * canopy_drag_area(t, canopies)
+    k = 0.5 * rho * speed * canopy_drag_area(t, canopies)
     g = gravity(p[P_G0], p[P_R_EARTH], altitude)
     dy[0], dy[1], dy[2] = u0, u1, u2
     dy[3] = -k * v0
     dy[4] = -k * v1
     dy[5] = -k * v2 - mass * g
+    if diag.shape[0] == 0:
+        return
     diag[D_VEL], diag[D_VEL + 1], diag[D_VEL + 2] = u0, u1, u2
+    diag[D_ACC], diag[D_ACC + 1], diag[D_ACC + 2] = dy[3] / mass, dy[4] / mass, dy[5] / mass
     diag[D_FORCE], diag[D_FORCE + 1], diag[D_FORCE + 2] = dy[3], dy[4], dy[5]
     diag[D_MASS] = mass
-    diag[D_RHO] = atm[3]
-    diag[D_TEMP] = atm[4]
-    diag[D_WIND], diag[D_WIND + 1], diag[D_WIND + 2] = atm[0], atm[1], atm[2]
+    diag[D_RHO] = rho
+    diag[D_TEMP] = interp_column(atmos, altitude, 5)
+    diag[D_WIND], diag[D_WIND + 1], diag[D_WIND + 2] = wx, wy, wz

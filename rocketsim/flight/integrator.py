@@ -126,7 +126,7 @@ def integrate(kind, t0, y0, t_end, h0, rtol, atol, h_max, events, stops, p, time
     cap = 512
     ts = np.empty(cap)
     ys = np.empty((cap, n))
-    diag = np.empty(N_DIAG)
+    diag = np.empty(0)  # the derivative skips diagnostics while integrating
     k1, k2, k3, k4 = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     k5, k6, k7 = np.empty(n), np.empty(n), np.empty(n)
     y = y0.copy()
