@@ -1,0 +1,132 @@
+"""The 3-D flight-path plot (manual Fig. 1 single stage, Fig. 2 two stages).
+
+``trajectory_figure`` returns a :class:`matplotlib.figure.Figure` and never shows it;
+:func:`rocketsim.output.atomic.save_figure` writes it. Axes are metres east / north / up
+from the pad with one scale on all three.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from mpl_toolkits.mplot3d import proj3d
+
+from rocketsim.flight.events import EventKind
+from rocketsim.flight.frames import vector_to_bearing
+from rocketsim.flight.legs import Leg
+from rocketsim.output import plot_style as ps
+
+_STAGE_WORDS = {"combined": "stages joined", "upper": "upper stage", "booster": "booster"}
+
+
+def _path_points(leg: Leg) -> np.ndarray:
+    return np.vstack([s.y[:, 0:3] for s in leg.segments]) if leg.segments else np.zeros((0, 3))
+
+
+def _landing_text(position: np.ndarray, prefix: str) -> str:
+    bearing, distance = vector_to_bearing(position)
+    return f"{prefix}landing\n{distance:,.0f} m from the pad,\nbearing {bearing:03.0f}°"
+
+
+def _mark(ax, position: np.ndarray, marker: str, colour: str, text: str, shift: tuple[float, float]) -> None:
+    """A marker at ``position`` and its label ``shift`` points away on the page, joined by
+    a thin line (a label in 3-D data space would sit on the path it describes)."""
+    x, y, z = (float(v) for v in position)
+    ax.scatter([x], [y], [z], marker=marker, s=46, color=colour, edgecolors="black", linewidths=0.6,
+               depthshade=False, zorder=5)
+    u, v, _ = proj3d.proj_transform(x, y, z, ax.get_proj())
+    ax.annotate(text, xy=(u, v), xytext=shift, textcoords="offset points", fontsize=ps.FONT_SIZE - 0.5,
+                ha="left" if shift[0] >= 0 else "right", va="center", multialignment="left", zorder=6,
+                bbox={"boxstyle": "round,pad=0.3", "facecolor": "white", "edgecolor": colour, "alpha": 0.9},
+                arrowprops={"arrowstyle": "-", "color": colour, "linewidth": 0.8})
+
+
+def _draw_single(ax, leg: Leg) -> None:
+    seen: set[str] = set()
+    for seg in leg.segments:
+        label = ps.SEGMENT_LABELS.get(seg.name, seg.name)
+        ax.plot(seg.y[:, 0], seg.y[:, 1], seg.y[:, 2], color=ps.segment_colour(seg.name), linewidth=1.8,
+                linestyle=ps.SEGMENT_LINESTYLES.get(seg.name, "-"), label=None if label in seen else label)
+        seen.add(label)
+
+
+def _draw_staged(ax, legs: list[Leg]) -> None:
+    for leg in legs:
+        colour = ps.leg_colour(leg.name)
+        first = True
+        for seg in leg.segments:
+            label = None
+            if first:
+                word = _STAGE_WORDS.get(leg.name, leg.name)
+                label = word if leg.name == "combined" else f"{word} ({leg.config.name})"
+                first = False
+            ax.plot(seg.y[:, 0], seg.y[:, 1], seg.y[:, 2], color=colour, linewidth=1.8,
+                    linestyle=ps.SEGMENT_LINESTYLES.get(seg.name, "-"), label=label)
+
+
+def _ground_track(ax, legs: list[Leg]) -> None:
+    """The path's shadow on the ground plane, to read the 3-D view."""
+    first = True
+    for leg in legs:
+        p = _path_points(leg)
+        if p.size:
+            ax.plot(p[:, 0], p[:, 1], np.zeros(len(p)), color=ps.GROUND_TRACK_COLOUR, linewidth=0.8,
+                    linestyle="-", label="ground track" if first else None, zorder=1)
+            first = False
+
+
+#: Where each leg's (apogee, landing) labels go on the page, in points (right, up): to
+#: the left of the path, away from the vertical axis's tick labels on the right; the
+#: booster's lower, so two stages' labels do not stack.
+_SHIFTS = {"booster": ((-45.0, -30.0), (-45.0, 60.0))}
+_DEFAULT_SHIFTS = ((-45.0, 8.0), (-45.0, 28.0))
+
+
+def _events(ax, legs: list[Leg], staged: bool) -> None:
+    for leg in legs:
+        colour = ps.leg_colour(leg.name) if staged else "tab:blue"
+        prefix = f"{_STAGE_WORDS.get(leg.name, leg.name).capitalize()} " if staged else ""
+        apogee_shift, landing_shift = _SHIFTS.get(leg.name, _DEFAULT_SHIFTS)
+        apogee = leg.event(EventKind.APOGEE)
+        if apogee is not None:
+            _mark(ax, apogee.position, "o", colour if staged else "gold",
+                  f"{prefix}apogee\n{apogee.position[2]:,.0f} m above the pad", apogee_shift)
+        ground = leg.event(EventKind.GROUND)
+        if ground is not None:
+            _mark(ax, ground.position, "v", colour if staged else "tab:green",
+                  _landing_text(ground.position, prefix), landing_shift)
+
+
+def trajectory_figure(result, target: tuple[float, float] | None = None):
+    """3-D flight path of a :class:`~rocketsim.flight.fly.FlightResult`.
+
+    Single stage: ascent, ballistic, drogue and main phases in their own colours; two
+    stages (manual Fig. 2): joined green, upper blue, booster red. Apogees and landings are
+    marked and labelled (altitude above the pad; distance and bearing from the pad), the
+    pad too, and ``target`` (east, north in m) with a cross when given (delivery).
+    """
+    legs = list(result.legs)
+    staged = bool(result.is_staged)
+    fig, ax = ps.new_3d_figure()
+    points = [_path_points(leg) for leg in legs]
+    if target is not None:
+        points.append(np.array([[float(target[0]), float(target[1]), 0.0]]))
+    ps.apply_equal_3d(ax, points)
+    ax.view_init(elev=18.0, azim=-60.0)
+    _ground_track(ax, legs)
+    if staged:
+        _draw_staged(ax, legs)
+    else:
+        _draw_single(ax, legs[0])
+    ax.scatter([0.0], [0.0], [0.0], marker="^", s=60, color=ps.PAD_COLOUR, depthshade=False, label="launch pad",
+               zorder=5)
+    _events(ax, legs, staged)
+    if target is not None:
+        ax.scatter([target[0]], [target[1]], [0.0], marker="x", s=90, linewidths=2.2, color=ps.TARGET_COLOUR,
+                   depthshade=False, label=f"target ({target[0]:,.0f}, {target[1]:,.0f}) m", zorder=6)
+    # Below the plot, where no path or label can be.
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=3, fontsize=ps.FONT_SIZE - 0.5, framealpha=0.9)
+    subtitle = f"rail {result.declination_deg:g}° from vertical toward {result.bearing_deg:03g}°"
+    if result.ballistic_failure:
+        subtitle += " · ballistic failure (no canopy)"
+    ax.set_title(f"{result.mission_name}\n{subtitle}", fontsize=ps.FONT_SIZE + 1.5)
+    return fig
