@@ -50,6 +50,11 @@ def basis_matrix(altitude_m: np.ndarray | None = None) -> np.ndarray:
     return np.column_stack([np.ones_like(h), bumps])
 
 
+#: Φ on :data:`BASIS_ALTITUDES_M` (121×15), computed once.
+PHI = basis_matrix()
+PHI.setflags(write=False)
+
+
 def read_matrix_csv(path: str | Path, label: str | None = None) -> np.ndarray:
     """A numeric matrix from text: ``#`` comments, values separated by commas or blanks.
 
@@ -139,7 +144,7 @@ class WindProcess:
 def profile(weights: np.ndarray, height_m: np.ndarray) -> np.ndarray:
     """Φ·w on the basis altitudes, interpolated linearly to ``height_m`` above the pad
     (held below 0 m and above 11 910 m), m/s."""
-    on_basis = basis_matrix() @ np.asarray(weights, dtype=float)
+    on_basis = PHI @ np.asarray(weights, dtype=float)
     return np.interp(np.asarray(height_m, dtype=float), BASIS_ALTITUDES_M, on_basis)
 
 

@@ -1,0 +1,352 @@
+"""Run the Monte Carlo flights in parallel processes and stream ``runs.csv`` (issue 5).
+
+* Run ``i`` draws from its own generator (:func:`rocketsim.monte.uncertainty.draw_run`), so
+  a row depends only on (mission, model, seed, i): the file is the same for any ``jobs``
+  and any chunking. Floats are written with ``repr`` (exact round trip).
+* The parent flies the nominal flight first (warming the compiled kernel), then forks
+  ``jobs`` workers (the 'fork' start method: workers inherit the prepared mission and the
+  loaded kernel; nothing is pickled but the rows). Workers pull chunks of run indices from
+  a queue and send rows back. A failed run (abort or exception) is a row with status
+  ``failed`` and its reason; it never stops the others.
+* Rows are written in index order as they arrive (a reorder buffer) and flushed. If the
+  run is stopped (Ctrl-C, or the progress callback raises), the workers are terminated,
+  the rows still buffered are written too, and the exception propagates: every finished
+  run is on disk.
+* ``resume=True`` reads the existing file, keeps its complete rows with the same seed and
+  columns, runs only the missing indices, and finally rewrites the file (atomically) in
+  index order, so it equals an uninterrupted run's file byte for byte.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import multiprocessing as mp
+import os
+import queue
+import signal
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from rocketsim.errors import InputError
+from rocketsim.flight.events import EventKind
+from rocketsim.flight.fly import FlightResult, PreparedMission, fly
+from rocketsim.monte.uncertainty import RunDraw, UncertaintyModel, draw_run
+from rocketsim.monte.wind import profile
+from rocketsim.output.atomic import atomic_write_text
+
+COMMON_COLUMNS: tuple[str, ...] = (
+    "index", "seed", "status", "reason",
+    "cd_mult", "cna_mult", "cp_arm_mult", "thrust_mult", "drogue_mult", "main_mult",
+    "declination_deg", "wind_east_pad_mps", "wind_north_pad_mps",
+)
+LEG_COLUMNS: tuple[str, ...] = (
+    "apogee_time_s", "apogee_x_m", "apogee_y_m", "apogee_alt_m",
+    "landing_time_s", "landing_x_m", "landing_y_m", "landing_distance_m",
+)
+STAGED_LEGS: tuple[str, ...] = ("upper", "booster")
+
+
+def leg_names(prepared: PreparedMission) -> tuple[str, ...]:
+    """The legs a row reports: ``("main",)``, or ``("upper", "booster")`` when staged."""
+    return STAGED_LEGS if prepared.mission.is_staged else ("main",)
+
+
+def columns_for(legs: Sequence[str]) -> tuple[str, ...]:
+    """runs.csv header: the common columns, then the per-leg ones (prefixed when staged)."""
+    if tuple(legs) == ("main",):
+        return COMMON_COLUMNS + LEG_COLUMNS
+    return COMMON_COLUMNS + tuple(f"{leg}_{c}" for leg in legs for c in LEG_COLUMNS)
+
+
+@dataclass(frozen=True)
+class Progress:
+    """What the progress callback receives: runs finished of ``total`` (including those
+    read back on resume), how many failed, and seconds since this call started."""
+
+    done: int
+    total: int
+    failed: int
+    resumed: int
+    elapsed_s: float
+
+
+@dataclass(frozen=True, eq=False)
+class MonteRuns:
+    """The finished runs: ``rows[i]`` is run i's CSV fields (text, in :attr:`columns` order)."""
+
+    columns: tuple[str, ...]
+    legs: tuple[str, ...]
+    rows: dict[int, list[str]]
+    seed: int
+    nominal: FlightResult
+    resumed: int = 0
+
+    def column(self, name: str) -> np.ndarray:
+        """One column over the runs in index order, as floats (empty → NaN)."""
+        j = self.columns.index(name)
+        return np.array([float(self.rows[i][j]) if self.rows[i][j] != "" else math.nan for i in sorted(self.rows)])
+
+    def ok(self) -> np.ndarray:
+        """Boolean mask (index order) of the runs that flew to the ground."""
+        j = self.columns.index("status")
+        return np.array([self.rows[i][j] == "ok" for i in sorted(self.rows)], dtype=bool)
+
+
+def _num(value: float | None) -> str:
+    if value is None or not math.isfinite(value):
+        return ""
+    return repr(float(value))
+
+
+def _leg_fields(result: FlightResult, name: str) -> list[str]:
+    try:
+        leg = result.leg(name)
+    except KeyError:
+        return [""] * len(LEG_COLUMNS)
+    apogee = leg.event(EventKind.APOGEE)
+    ground = leg.event(EventKind.GROUND)
+    fields: list[str] = []
+    if apogee is not None:
+        fields += [_num(apogee.time_s), _num(apogee.position[0]), _num(apogee.position[1]), _num(apogee.position[2])]
+    elif leg.segments:  # e.g. into the ground before apogee: the highest point flown
+        best = max(leg.segments, key=lambda s: float(np.max(s.y[:, 2])))
+        k = int(np.argmax(best.y[:, 2]))
+        fields += [_num(best.t[k]), _num(best.y[k, 0]), _num(best.y[k, 1]), _num(best.y[k, 2])]
+    else:
+        fields += [""] * 4
+    if ground is not None:
+        x, y = float(ground.position[0]), float(ground.position[1])
+        fields += [_num(ground.time_s), _num(x), _num(y), _num(math.hypot(x, y))]
+    else:
+        fields += [""] * 4
+    return fields
+
+
+@dataclass(frozen=True, eq=False)
+class _Job:
+    """What a worker needs to fly any run (inherited through fork, never pickled)."""
+
+    prepared: PreparedMission
+    model: UncertaintyModel
+    seed: int
+    legs: tuple[str, ...]
+    ballistic_failure: bool
+
+    def run(self, index: int) -> list[str]:
+        launch = self.prepared.mission.launch
+        status, reason, result = "ok", "", None
+        try:
+            draw = draw_run(self.model, self.seed, index, launch.declination)
+        except Exception as exc:  # noqa: BLE001 - recorded in the row, the other runs go on
+            return self._row(RunDraw(index, declination_deg=launch.declination), None, "failed", f"draw: {type(exc).__name__}: {exc}")
+        try:
+            atmosphere = draw.atmosphere(self.prepared.atmosphere, launch.site.altitude)
+            result = fly(self.prepared, ballistic_failure=self.ballistic_failure, perturbation=draw.perturbation(),
+                         atmosphere=atmosphere, declination_deg=draw.declination_deg)
+            if result.abort:
+                status, reason = "failed", result.abort
+        except Exception as exc:  # noqa: BLE001 - a kernel or table error fails this run only
+            status, reason = "failed", f"{type(exc).__name__}: {exc}"
+        return self._row(draw, result, status, reason)
+
+    def _row(self, draw: RunDraw, result: FlightResult | None, status: str, reason: str) -> list[str]:
+        pad_e = pad_n = 0.0
+        if draw.wind_x is not None and draw.wind_y is not None:
+            pad_e, pad_n = float(profile(draw.wind_x, [0.0])[0]), float(profile(draw.wind_y, [0.0])[0])
+        row = [str(draw.index), str(self.seed), status, reason,
+               _num(draw.cd_mult), _num(draw.cna_mult), _num(draw.cp_arm_mult), _num(draw.thrust_mult),
+               _num(draw.drogue_mult), _num(draw.main_mult), _num(draw.declination_deg), _num(pad_e), _num(pad_n)]
+        for leg in self.legs:
+            row += _leg_fields(result, leg) if result is not None else [""] * len(LEG_COLUMNS)
+        return row
+
+
+def _csv_line(fields: Sequence[str]) -> str:
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerow(fields)
+    return buf.getvalue()
+
+
+def read_runs(path: Path, columns: Sequence[str], seed: int | None, n: int) -> tuple[int | None, dict[int, list[str]]]:
+    """The complete rows of an existing runs.csv (for ``--resume``) and its seed.
+
+    Rows with another field count (a line cut short), an index outside 0…n−1 or a
+    duplicate index are dropped; a different header or seed is an :class:`InputError`.
+    """
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            lines = list(csv.reader(f))
+    except FileNotFoundError:
+        return seed, {}
+    if not lines:
+        return seed, {}
+    if tuple(lines[0]) != tuple(columns):
+        raise InputError.single(str(path), "", "was written for another mission layout (its columns differ); "
+                                "remove it or run without --resume")
+    i_seed = list(columns).index("seed")
+    rows: dict[int, list[str]] = {}
+    for fields in lines[1:]:
+        if len(fields) != len(columns):
+            continue
+        try:
+            index, row_seed = int(fields[0]), int(fields[i_seed])
+        except ValueError:
+            continue
+        if seed is None:
+            seed = row_seed
+        if row_seed != seed:
+            raise InputError.single(str(path), "", f"was made with seed {row_seed}, not {seed}; "
+                                    "resume with the same --seed or run without --resume")
+        if 0 <= index < n and index not in rows:
+            rows[index] = fields
+    return seed, rows
+
+
+class _OrderedWriter:
+    """Appends rows to an open file in the order of ``todo``, buffering early arrivals."""
+
+    def __init__(self, handle, todo: Sequence[int]) -> None:
+        self.handle = handle
+        self.todo = list(todo)
+        self.next = 0
+        self.buffer: dict[int, list[str]] = {}
+
+    def add(self, index: int, row: list[str]) -> None:
+        self.buffer[index] = row
+        while self.next < len(self.todo) and self.todo[self.next] in self.buffer:
+            self.handle.write(_csv_line(self.buffer.pop(self.todo[self.next])))
+            self.next += 1
+        self.handle.flush()
+
+    def drain(self) -> None:
+        """Write whatever is still buffered (out of order) after an interruption."""
+        for index in sorted(self.buffer):
+            self.handle.write(_csv_line(self.buffer[index]))
+        self.buffer.clear()
+        self.handle.flush()
+
+
+def _chunks(indices: Sequence[int], jobs: int, chunk_size: int | None) -> list[list[int]]:
+    size = chunk_size or max(1, min(25, len(indices) // (jobs * 8) or 1))
+    return [list(indices[k : k + size]) for k in range(0, len(indices), size)]
+
+
+def _worker(job: _Job, tasks, results) -> None:  # runs in a forked child
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops us
+    while True:
+        chunk = tasks.get()
+        if chunk is None:
+            return
+        results.put([(i, job.run(i)) for i in chunk])
+
+
+def _serial(job: _Job, chunks: list[list[int]]) -> Iterable[list[tuple[int, list[str]]]]:
+    for chunk in chunks:
+        yield [(i, job.run(i)) for i in chunk]
+
+
+def _parallel(job: _Job, chunks: list[list[int]], jobs: int) -> Iterable[list[tuple[int, list[str]]]]:
+    ctx = mp.get_context("fork")
+    tasks, results = ctx.Queue(), ctx.Queue()
+    for chunk in chunks:
+        tasks.put(chunk)
+    for _ in range(jobs):
+        tasks.put(None)
+    workers = [ctx.Process(target=_worker, args=(job, tasks, results), daemon=True) for _ in range(jobs)]
+    for w in workers:
+        w.start()
+    try:
+        for _ in range(len(chunks)):
+            while True:
+                try:
+                    batch = results.get(timeout=0.5)
+                    break
+                except queue.Empty:
+                    if not any(w.is_alive() for w in workers):
+                        raise RuntimeError("every Monte Carlo worker process exited early") from None
+            yield batch
+        for w in workers:
+            w.join(timeout=5.0)
+    finally:
+        for w in workers:
+            if w.is_alive():
+                w.terminate()
+        for w in workers:
+            w.join(timeout=5.0)
+        for q in (tasks, results):
+            q.close()
+            q.cancel_join_thread()
+
+
+def default_jobs() -> int:
+    """All the cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def run_monte_carlo(
+    prepared: PreparedMission,
+    model: UncertaintyModel,
+    *,
+    n: int,
+    seed: int,
+    runs_csv: str | os.PathLike[str],
+    jobs: int | None = None,
+    ballistic_failure: bool = False,
+    resume: bool = False,
+    chunk_size: int | None = None,
+    progress: Callable[[Progress], None] | None = None,
+) -> MonteRuns:
+    """Fly runs 0…n−1 (run 0 nominal), writing ``runs_csv`` as they finish.
+
+    ``jobs`` processes (default all cores; 1 = in this process). ``progress`` is called
+    after every chunk; an exception it raises stops the runs like Ctrl-C does (finished
+    rows kept) and propagates. Returns every row, including any read back on resume.
+    """
+    if n < 1:
+        raise InputError.single(prepared.mission.source_label, "monte.n", f"must be >= 1, got {n}")
+    path = Path(runs_csv)
+    legs = leg_names(prepared)
+    columns = columns_for(legs)
+    done: dict[int, list[str]] = {}
+    if resume:
+        _, done = read_runs(path, columns, seed, n)
+    jobs = max(1, jobs or default_jobs())
+    if "fork" not in mp.get_all_start_methods():
+        jobs = 1  # without fork the workers could not inherit the prepared mission
+    nominal = fly(prepared, ballistic_failure=ballistic_failure)  # also loads the kernel before forking
+    job = _Job(prepared, model, seed, legs, ballistic_failure)
+    todo = [i for i in range(n) if i not in done]
+    chunks = _chunks(todo, jobs, chunk_size)
+    resumed = len(done)
+    failed = sum(1 for r in done.values() if r[2] != "ok")
+    start = time.perf_counter()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    rows = dict(done)
+    with open(path, "a" if resume and done else "w", newline="", encoding="utf-8") as handle:
+        if not (resume and done):
+            handle.write(_csv_line(columns))
+        writer = _OrderedWriter(handle, todo)
+        batches = _serial(job, chunks) if jobs == 1 or len(chunks) == 1 else _parallel(job, chunks, min(jobs, len(chunks)))
+        try:
+            for batch in batches:
+                for index, row in batch:
+                    writer.add(index, row)
+                    rows[index] = row
+                    failed += row[2] != "ok"
+                if progress is not None:
+                    progress(Progress(len(rows), n, failed, resumed, time.perf_counter() - start))
+        except BaseException:
+            writer.drain()
+            raise
+    if resume and done:  # restore index order: the same bytes as an uninterrupted run
+        atomic_write_text(path, "".join(_csv_line(r) for r in [list(columns)] + [rows[i] for i in sorted(rows)]))
+    return MonteRuns(columns, legs, rows, seed, nominal, resumed)
