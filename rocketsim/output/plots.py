@@ -50,6 +50,7 @@ def _draw_single(ax, leg: Leg) -> None:
 
 
 def _draw_staged(ax, legs: list[Leg]) -> None:
+    canopies = [name for name in ("drogue", "main") if any(s.name == name for leg in legs for s in leg.segments)]
     for leg in legs:
         colour = ps.leg_colour(leg.name)
         first = True
@@ -57,10 +58,14 @@ def _draw_staged(ax, legs: list[Leg]) -> None:
             label = None
             if first:
                 word = _STAGE_WORDS.get(leg.name, leg.name)
-                label = word if leg.name == "combined" else f"{word} ({leg.config.name})"
+                named = leg.name != "combined" and leg.config.name.lower() not in word
+                label = f"{word} ({leg.config.name})" if named else word
                 first = False
             ax.plot(seg.y[:, 0], seg.y[:, 1], seg.y[:, 2], color=colour, linewidth=1.8,
                     linestyle=ps.SEGMENT_LINESTYLES.get(seg.name, "-"), label=label)
+    for name in canopies:  # legend keys for the line styles (no data)
+        ax.plot([], [], [], color="0.25", linewidth=1.4, linestyle=ps.SEGMENT_LINESTYLES[name],
+                label=f"under {name}")
 
 
 def _ground_track(ax, legs: list[Leg]) -> None:
@@ -77,7 +82,7 @@ def _ground_track(ax, legs: list[Leg]) -> None:
 #: Where each leg's (apogee, landing) labels go on the page, in points (right, up): to
 #: the left of the path, away from the vertical axis's tick labels on the right; the
 #: booster's lower, so two stages' labels do not stack.
-_SHIFTS = {"booster": ((-45.0, -30.0), (-45.0, 60.0))}
+_SHIFTS = {"booster": ((-45.0, -30.0), (-45.0, 95.0))}
 _DEFAULT_SHIFTS = ((-45.0, 8.0), (-45.0, 28.0))
 
 

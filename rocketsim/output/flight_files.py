@@ -1,0 +1,63 @@
+"""Everything ``rocketsim fly`` writes for one flight (DESIGN §3), atomically.
+
+Single stage: ``ascent.csv``, ``descent.csv``, ``flight_variables.csv``, ``summary.json``,
+``trajectory.png``. Two stages: ``ascent_<config>.csv`` for ``combined``, ``booster``,
+``upper``; ``descent_<stage>.csv`` for ``booster`` and ``upper``;
+``flight_variables_<config>.csv`` for each configuration; ``summary.json``;
+``trajectory.png``. Nothing is written outside ``out_dir``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+from rocketsim.flight.summary import flight_summary
+from rocketsim.output.atomic import atomic_write_text, save_figure
+from rocketsim.output.plots import trajectory_figure
+from rocketsim.output.tables import ascent_table, descent_table, flight_variables, write_csv
+
+STAGED_ASCENTS = ("combined", "booster", "upper")
+STAGED_DESCENTS = ("booster", "upper")
+FIGURE_DPI = 150
+
+
+def summary_json(result) -> str:
+    """``summary.json`` text: :func:`~rocketsim.flight.summary.flight_summary`, indented."""
+    return json.dumps(flight_summary(result), indent=2) + "\n"
+
+
+def _planned(result) -> list[tuple[str, str, object]]:
+    """(file name, kind, leg) of every table of ``result``, in writing order."""
+    if not result.is_staged:
+        leg = result.legs[0]
+        return [("ascent.csv", "ascent", leg), ("descent.csv", "descent", leg),
+                ("flight_variables.csv", "variables", leg)]
+    plan: list[tuple[str, str, object]] = []
+    plan += [(f"ascent_{name}.csv", "ascent", result.leg(name)) for name in STAGED_ASCENTS]
+    plan += [(f"descent_{name}.csv", "descent", result.leg(name)) for name in STAGED_DESCENTS]
+    plan += [(f"flight_variables_{name}.csv", "variables", result.leg(name)) for name in ("combined", "upper", "booster")]
+    return plan
+
+
+_TABLES = {"ascent": ascent_table, "descent": descent_table, "variables": flight_variables}
+
+
+def write_flight_outputs(result, out_dir: str | os.PathLike[str],
+                         target: tuple[float, float] | None = None) -> list[Path]:
+    """Write the flight's files into ``out_dir`` (created, parents too) and return their
+    paths in writing order. ``target`` (east, north in m) is marked on the plot.
+
+    Each file is written atomically, so an interruption leaves every file either complete
+    or absent (or at its previous content).
+    """
+    folder = Path(out_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    written: list[Path] = []
+    for name, kind, leg in _planned(result):
+        headers, array = _TABLES[kind](leg)
+        written.append(write_csv(folder / name, headers, array))
+    written.append(atomic_write_text(folder / "summary.json", summary_json(result)))
+    written.append(save_figure(trajectory_figure(result, target=target), folder / "trajectory.png", dpi=FIGURE_DPI))
+    return written

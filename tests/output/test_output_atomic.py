@@ -1,0 +1,94 @@
+"""Atomic writes (DESIGN §1): a file appears complete or not at all, and no temporary
+file is ever left behind, even when the writer fails half way."""
+
+from __future__ import annotations
+
+import os
+import stat
+
+import pytest
+from matplotlib.figure import Figure
+
+from rocketsim.output.atomic import atomic_open, atomic_write_bytes, atomic_write_text, save_figure
+
+
+class Boom(RuntimeError):
+    """The failure a test injects in the middle of a write."""
+
+
+def test_text_and_bytes_land_whole_with_no_temp_left(tmp_path):
+    atomic_write_text(tmp_path / "a.txt", "héllo\nworld\n")
+    atomic_write_bytes(tmp_path / "b.bin", b"\x00\x01\x02")
+    assert (tmp_path / "a.txt").read_text(encoding="utf-8") == "héllo\nworld\n"
+    assert (tmp_path / "b.bin").read_bytes() == b"\x00\x01\x02"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.txt", "b.bin"]
+
+
+def test_new_file_is_world_readable(tmp_path):
+    # mkstemp makes 0600 files; an output file should be readable like any other.
+    atomic_write_text(tmp_path / "a.txt", "x")
+    assert stat.S_IMODE(os.stat(tmp_path / "a.txt").st_mode) == 0o644
+
+
+def test_replacing_keeps_the_old_permissions(tmp_path):
+    path = tmp_path / "a.txt"
+    path.write_text("old")
+    os.chmod(path, 0o600)
+    atomic_write_text(path, "new")
+    assert path.read_text() == "new"
+    assert stat.S_IMODE(os.stat(path).st_mode) == 0o600
+
+
+def test_failure_mid_write_keeps_the_previous_content(tmp_path):
+    path = tmp_path / "table.csv"
+    path.write_text("old complete content\n")
+    with pytest.raises(Boom):
+        with atomic_open(path, "w") as f:
+            f.write("new, half")
+            f.flush()
+            raise Boom()
+    assert path.read_text() == "old complete content\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["table.csv"]
+
+
+def test_failure_mid_write_of_a_new_file_leaves_nothing(tmp_path):
+    with pytest.raises(Boom):
+        with atomic_open(tmp_path / "new.bin", "wb") as f:
+            f.write(b"x" * 100_000)
+            raise Boom()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_target_is_untouched_until_the_writer_finishes(tmp_path):
+    path = tmp_path / "a.txt"
+    path.write_text("old")
+    with atomic_open(path, "w") as f:
+        f.write("new")
+        f.flush()
+        assert path.read_text() == "old"  # the new bytes live in a temporary sibling
+        assert len(list(tmp_path.iterdir())) == 2
+    assert path.read_text() == "new"
+
+
+def test_unknown_mode_is_refused(tmp_path):
+    with pytest.raises(ValueError):
+        with atomic_open(tmp_path / "a.txt", "a"):
+            pass
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_save_figure_writes_a_png_and_clears_the_figure(tmp_path):
+    fig = Figure()
+    fig.add_subplot().plot([0, 1], [0, 1])
+    path = save_figure(fig, tmp_path / "f.png", dpi=50)
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert fig.axes == []
+    assert [p.name for p in tmp_path.iterdir()] == ["f.png"]
+
+
+def test_save_figure_that_fails_to_render_writes_nothing(tmp_path):
+    fig = Figure()
+    fig.add_subplot().plot([0, 1], [0, 1])
+    with pytest.raises(ValueError):
+        save_figure(fig, tmp_path / "f.png", fmt="not-a-format")
+    assert list(tmp_path.iterdir()) == []
