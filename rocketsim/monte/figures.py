@@ -1,0 +1,118 @@
+"""Monte Carlo figures (manual Figs. 3–8): nominal path with the landing ellipses, landing
+scatter with the ellipses, apogee scatter. Each function returns a
+:class:`matplotlib.figure.Figure` (never shown; ``rocketsim.output.atomic.save_figure``
+writes it). Metres east / north (/ up) from the pad.
+
+Colours: a single rocket's 1σ ellipse red and 2σ green (as the manual), the 95 % one
+grey; two stages in their stage colours (upper blue, booster red; manual Figs. 6–8) with
+the line style telling the ellipses apart.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from rocketsim.flight.fly import FlightResult
+from rocketsim.monte.statistics import Ellipse, LegStatistics
+from rocketsim.output import plot_style as ps
+
+_SINGLE_ELLIPSE_COLOURS = ("tab:red", "tab:green", "0.35")
+_ELLIPSE_STYLES = ("-", "--", ":")
+_STAGE_WORDS = {"main": "", "upper": "upper stage", "booster": "booster"}
+
+
+def _ellipse_look(leg: str, k: int) -> tuple[str, str]:
+    if leg == "main":
+        return _SINGLE_ELLIPSE_COLOURS[min(k, 2)], "-"
+    return ps.leg_colour(leg), _ELLIPSE_STYLES[min(k, 2)]
+
+
+def _ellipse_label(leg: str, e: Ellipse) -> str:
+    name = "95 %" if abs(e.probability - 0.95) < 1e-9 else f"{e.sigma:g}σ ({100 * e.probability:.1f} %)"
+    word = _STAGE_WORDS.get(leg, leg)
+    return f"{word} {name}".strip()
+
+
+def _path_points(result: FlightResult) -> list[np.ndarray]:
+    return [np.vstack([s.y[:, 0:3] for s in leg.segments]) for leg in result.legs if leg.segments]
+
+
+def trajectory_figure(nominal: FlightResult, stats: Mapping[str, LegStatistics]) -> Figure:
+    """The nominal 3-D path and each stage's 1σ and 2σ landing ellipses on the ground."""
+    fig, ax = ps.new_3d_figure()
+    outlines = {leg: [e.points() for e in s.ellipses[:2]] for leg, s in stats.items()}
+    ground = [np.column_stack([p, np.zeros(len(p))]) for ps_ in outlines.values() for p in ps_]
+    ps.apply_equal_3d(ax, _path_points(nominal) + ground)
+    ax.view_init(elev=18.0, azim=-60.0)
+    staged = nominal.is_staged
+    seen: set[str] = set()
+    for leg in nominal.legs:
+        for seg in leg.segments:
+            if staged:
+                colour, label = ps.leg_colour(leg.name), _STAGE_WORDS.get(leg.name, "stages joined") or "stages joined"
+            else:
+                colour, label = ps.segment_colour(seg.name), ps.SEGMENT_LABELS.get(seg.name, seg.name)
+            ax.plot(seg.y[:, 0], seg.y[:, 1], seg.y[:, 2], color=colour, linewidth=1.6,
+                    linestyle=ps.SEGMENT_LINESTYLES.get(seg.name, "-"), label=None if label in seen else label)
+            seen.add(label)
+    for leg, s in stats.items():
+        for k, (e, pts) in enumerate(zip(s.ellipses[:2], outlines[leg])):
+            colour, style = _ellipse_look(leg, k)
+            ax.plot(pts[:, 0], pts[:, 1], np.zeros(len(pts)), color=colour, linestyle=style, linewidth=1.8,
+                    label=_ellipse_label(leg, e))
+    ax.scatter([0.0], [0.0], [0.0], marker="^", s=60, color=ps.PAD_COLOUR, depthshade=False, label="launch pad")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=3, fontsize=ps.FONT_SIZE - 0.5, framealpha=0.9)
+    ax.set_title(f"{nominal.mission_name}\nnominal flight and landing ellipses", fontsize=ps.FONT_SIZE + 1.5)
+    return fig
+
+
+def landing_figure(stats: Mapping[str, LegStatistics], title: str, n_runs: int, n_failed: int) -> Figure:
+    """Landing points, the 1σ/2σ/95 % ellipses labelled with their probability, the pad."""
+    fig = Figure(figsize=(7.5, 7.0))
+    ax = fig.add_subplot()
+    single = list(stats) == ["main"]
+    for leg, s in stats.items():
+        colour = "tab:blue" if single else ps.leg_colour(leg)
+        word = "landing points" if single else f"{_STAGE_WORDS.get(leg, leg)} landings"
+        ax.scatter(s.landing[:, 0], s.landing[:, 1], s=9, color=colour, alpha=0.55, linewidths=0,
+                   label=f"{word} ({s.n})", zorder=2)
+        if s.n:
+            ax.scatter([s.mean[0]], [s.mean[1]], marker="+", s=90, color="black", linewidths=1.4, zorder=4)
+        for k, e in enumerate(s.ellipses):
+            ecolour, style = _ellipse_look(leg, k)
+            pts = e.points()
+            ax.plot(pts[:, 0], pts[:, 1], color=ecolour, linestyle=style, linewidth=1.8,
+                    label=_ellipse_label(leg, e), zorder=3)
+            top = pts[np.argmax(pts[:, 1])]
+            ax.annotate(f"{100 * e.probability:.1f} %", xy=(top[0], top[1]), xytext=(0, 3),
+                        textcoords="offset points", ha="center", va="bottom", fontsize=ps.FONT_SIZE - 1,
+                        color=ecolour, bbox={"boxstyle": "round,pad=0.15", "facecolor": "white",
+                                             "edgecolor": "none", "alpha": 0.75}, zorder=5)
+    ax.scatter([0.0], [0.0], marker="^", s=80, color=ps.PAD_COLOUR, label="launch pad", zorder=6)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("East of the pad (m)")
+    ax.set_ylabel("North of the pad (m)")
+    ax.grid(True, linewidth=0.4, alpha=0.5)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, fontsize=ps.FONT_SIZE - 0.5, framealpha=0.9)
+    failed = f", {n_failed} failed" if n_failed else ""
+    ax.set_title(f"{title}\nlanding dispersion: {n_runs} runs{failed} (+ = mean)", fontsize=ps.FONT_SIZE + 1.5)
+    return fig
+
+
+def apogee_figure(stats: Mapping[str, LegStatistics], title: str) -> Figure:
+    """3-D scatter of the apogee points (axes scaled to the cloud so its spread shows)."""
+    fig, ax = ps.new_3d_figure(figsize=(7.5, 7.0))
+    single = list(stats) == ["main"]
+    for leg, s in stats.items():
+        colour = "tab:blue" if single else ps.leg_colour(leg)
+        word = "apogees" if single else f"{_STAGE_WORDS.get(leg, leg)} apogees"
+        a = s.apogee
+        ax.scatter(a[:, 0], a[:, 1], a[:, 2], s=8, color=colour, alpha=0.6, depthshade=False,
+                   label=f"{word}: {s.apogee_mean_m:,.0f} ± {s.apogee_std_m:,.0f} m (mean ± sd)")
+    ax.view_init(elev=20.0, azim=-60.0)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.05), ncol=1, fontsize=ps.FONT_SIZE - 0.5)
+    ax.set_title(f"{title}\napogee spread (m from the pad; axes not to one scale)", fontsize=ps.FONT_SIZE + 1.5)
+    return fig

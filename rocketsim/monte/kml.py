@@ -1,0 +1,95 @@
+"""``landing.kml``: landing points and ellipses for Google Earth.
+
+Metres east/north of the pad become latitude/longitude on a flat local tangent plane
+through the pad: Δφ = north / R, Δλ = east / (R cos φ₀), with the mean Earth radius R.
+Over a few kilometres the error is far below the ellipse sizes (≈ d²/R: 1.6 m at 5 km).
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping
+
+import numpy as np
+
+from rocketsim.monte.statistics import LegStatistics
+
+R_EARTH = 6_371_008.8  # m, mean Earth radius (IUGG)
+_NS = "http://www.opengis.net/kml/2.2"
+#: KML colours are aabbggrr.
+_COLOURS = {"main": "ffb47a1f", "upper": "ffb47a1f", "booster": "ff2827d6"}
+_ELLIPSE_COLOURS = ("ff2827d6", "ff2ca02c", "ff595959")
+
+
+def to_lat_lon(east_m: np.ndarray, north_m: np.ndarray, lat0: float, lon0: float) -> tuple[np.ndarray, np.ndarray]:
+    """Latitude and longitude (deg) of points east/north (m) of (lat0, lon0)."""
+    lat = lat0 + np.degrees(np.asarray(north_m, dtype=float) / R_EARTH)
+    lon = lon0 + np.degrees(np.asarray(east_m, dtype=float) / (R_EARTH * math.cos(math.radians(lat0))))
+    return lat, lon
+
+
+def _coords(lat: np.ndarray, lon: np.ndarray) -> str:
+    return " ".join(f"{b:.7f},{a:.7f},0" for a, b in zip(lat, lon))
+
+
+def _style(doc: ET.Element, sid: str, line: str | None = None, icon: str | None = None, scale: float = 0.5) -> None:
+    style = ET.SubElement(doc, "Style", id=sid)
+    if icon:
+        s = ET.SubElement(style, "IconStyle")
+        ET.SubElement(s, "color").text = icon
+        ET.SubElement(s, "scale").text = f"{scale:g}"
+        ic = ET.SubElement(s, "Icon")
+        ET.SubElement(ic, "href").text = "http://maps.google.com/mapfiles/kml/shapes/shaded_dot.png"
+    if line:
+        s = ET.SubElement(style, "LineStyle")
+        ET.SubElement(s, "color").text = line
+        ET.SubElement(s, "width").text = "2"
+        p = ET.SubElement(style, "PolyStyle")
+        ET.SubElement(p, "color").text = "33" + line[2:]
+
+
+def _placemark(parent: ET.Element, name: str, style: str, lat: float, lon: float) -> None:
+    pm = ET.SubElement(parent, "Placemark")
+    ET.SubElement(pm, "name").text = name
+    ET.SubElement(pm, "styleUrl").text = f"#{style}"
+    pt = ET.SubElement(pm, "Point")
+    ET.SubElement(pt, "coordinates").text = f"{lon:.7f},{lat:.7f},0"
+
+
+def landing_kml(stats: Mapping[str, LegStatistics], latitude: float, longitude: float, title: str) -> str:
+    """The KML document (text): the pad, each stage's landing points, its ellipses as polygons."""
+    ET.register_namespace("", _NS)
+    root = ET.Element(f"{{{_NS}}}kml")
+    doc = ET.SubElement(root, "Document")
+    ET.SubElement(doc, "name").text = f"{title}: landing dispersion"
+    ET.SubElement(doc, "description").text = (
+        "Monte Carlo landing points and Mahalanobis ellipses (1σ holds 39.3 %, 2σ 86.5 % of a 2-D Gaussian, "
+        "plus the 95 % ellipse). Positions from a flat local tangent plane at the pad.")
+    _style(doc, "pad", icon="ff000000", scale=1.0)
+    for leg, colour in _COLOURS.items():
+        _style(doc, f"pt_{leg}", icon=colour)
+    for k, colour in enumerate(_ELLIPSE_COLOURS):
+        _style(doc, f"ell_{k}", line=colour)
+    _placemark(doc, "launch pad", "pad", latitude, longitude)
+    for leg, s in stats.items():
+        folder = ET.SubElement(doc, "Folder")
+        ET.SubElement(folder, "name").text = "landings" if leg == "main" else f"{leg} landings"
+        lat, lon = to_lat_lon(s.landing[:, 0], s.landing[:, 1], latitude, longitude)
+        for i, (a, b) in enumerate(zip(lat, lon)):
+            _placemark(folder, f"{i}", f"pt_{leg}", float(a), float(b))
+        for k, e in enumerate(s.ellipses):
+            pts = e.points(91)
+            elat, elon = to_lat_lon(pts[:, 0], pts[:, 1], latitude, longitude)
+            pm = ET.SubElement(folder, "Placemark")
+            label = "95 %" if abs(e.probability - 0.95) < 1e-9 else f"{e.sigma:g}σ ({100 * e.probability:.1f} %)"
+            ET.SubElement(pm, "name").text = label if leg == "main" else f"{leg} {label}"
+            ET.SubElement(pm, "description").text = (
+                f"semi-axes {e.semi_major_m:.0f} m × {e.semi_minor_m:.0f} m, major axis toward {e.orientation_deg:.0f}°")
+            ET.SubElement(pm, "styleUrl").text = f"#ell_{min(k, 2)}"
+            poly = ET.SubElement(pm, "Polygon")
+            ET.SubElement(poly, "tessellate").text = "1"
+            ring = ET.SubElement(ET.SubElement(poly, "outerBoundaryIs"), "LinearRing")
+            ET.SubElement(ring, "coordinates").text = _coords(elat, elon)
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
