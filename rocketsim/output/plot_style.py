@@ -73,7 +73,7 @@ def new_3d_figure(figsize: tuple[float, float] = (7.5, 8.0)):
     ax.set_ylabel("North (m)", fontsize=FONT_SIZE, labelpad=10)
     ax.set_zlabel("Up (m)", fontsize=FONT_SIZE, labelpad=16)
     ax.tick_params(labelsize=FONT_SIZE - 1)
-    ax.tick_params(axis="z", pad=6)
+    ax.tick_params(axis="z", pad=9)
     return fig, ax
 
 
