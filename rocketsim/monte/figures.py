@@ -21,6 +21,11 @@ from rocketsim.output import plot_style as ps
 
 _SINGLE_ELLIPSE_COLOURS = ("tab:red", "tab:green", "0.35")
 _ELLIPSE_STYLES = ("-", "--", ":")
+_LABEL_PLACES = (
+    (lambda p: int(np.argmax(p[:, 1])), (0, 3), "center", "bottom"),
+    (lambda p: int(np.argmax(p[:, 0])), (3, 0), "left", "center"),
+    (lambda p: int(np.argmin(p[:, 1])), (0, -3), "center", "top"),
+)
 _STAGE_WORDS = {"main": "", "upper": "upper stage", "booster": "booster"}
 
 
@@ -86,9 +91,11 @@ def landing_figure(stats: Mapping[str, LegStatistics], title: str, n_runs: int, 
             pts = e.points()
             ax.plot(pts[:, 0], pts[:, 1], color=ecolour, linestyle=style, linewidth=1.8,
                     label=_ellipse_label(leg, e), zorder=3)
-            top = pts[np.argmax(pts[:, 1])]
-            ax.annotate(f"{100 * e.probability:.1f} %", xy=(top[0], top[1]), xytext=(0, 3),
-                        textcoords="offset points", ha="center", va="bottom", fontsize=ps.FONT_SIZE - 1,
+            # Labels on different sides (top, right, bottom) so nested ellipses' never collide.
+            at, offset, ha, va = _LABEL_PLACES[min(k, 2)]
+            spot = pts[at(pts)]
+            ax.annotate(f"{100 * e.probability:.1f} %", xy=(spot[0], spot[1]), xytext=offset,
+                        textcoords="offset points", ha=ha, va=va, fontsize=ps.FONT_SIZE - 1,
                         color=ecolour, bbox={"boxstyle": "round,pad=0.15", "facecolor": "white",
                                              "edgecolor": "none", "alpha": 0.75}, zorder=5)
     ax.scatter([0.0], [0.0], marker="^", s=80, color=ps.PAD_COLOUR, label="launch pad", zorder=6)
