@@ -1,0 +1,157 @@
+"""``rocketsim deliver [MISSION] --target X,Y [--target-latlon LAT,LON] [--tolerance 10]
+[--max-iter 20] [--max-declination 20] [-o DIR]``: the rail setting that lands the rocket
+(the upper stage of a staged mission) on a target (manual §3.6–3.7).
+
+Each flight of the search is printed as it finishes; the final setting's flight is
+written like ``rocketsim fly`` does, with ``declination_deg``, ``bearing_deg``,
+``iterations`` and ``miss_distance_m`` added to ``summary.json`` and the target marked on
+``trajectory.png``. A target that cannot be reached exits 4 with the closest landing found.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any, Optional
+
+import typer
+from rich.table import Table
+
+from rocketsim.cli.common import DEFAULT_MISSION, EXIT_DELIVERY, EXIT_INPUT, console, fail, guarded, output_dir
+from rocketsim.errors import InputError
+
+
+def parse_pair(text: str, option: str) -> tuple[float, float]:
+    """``"300,-120"`` → (300.0, -120.0); an InputError naming ``option`` otherwise."""
+    parts = [p.strip() for p in text.split(",")]
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        a, b = float(parts[0]), float(parts[1])
+        if not (math.isfinite(a) and math.isfinite(b)):
+            raise ValueError
+    except ValueError:
+        raise InputError.single("command line", option, f"expected two numbers separated by a comma, got {text!r}") from None
+    return a, b
+
+
+def _target_from_latlon(loaded, text: str) -> tuple[float, float]:
+    from rocketsim.deliver.geodesy import latlon_to_local
+
+    lat, lon = parse_pair(text, "--target-latlon")
+    site = loaded.launch.site
+    if site.latitude is None or site.longitude is None:
+        raise InputError.single(loaded.source_label, "launch.site",
+                                "--target-latlon needs the site's latitude and longitude, which the mission does not give")
+    if not -90.0 <= lat <= 90.0:
+        raise InputError.single("command line", "--target-latlon", f"latitude must lie in [-90, 90] degrees, got {lat:g}")
+    return latlon_to_local(lat, lon, site.latitude, site.longitude, site.altitude)
+
+
+def _line(n: int, it) -> str:
+    if math.isnan(it.miss):
+        where = "did not land"
+    else:
+        where = f"landing ({it.landing_x:8.1f}, {it.landing_y:8.1f}) m, miss {it.miss:8.1f} m"
+    return f"flight {n:2d}: declination {it.declination:6.2f}°, bearing {it.bearing:6.1f}° → {where}"
+
+
+def history_table(history, target: tuple[float, float], title: str) -> Table:
+    """One row per flight of the search."""
+    table = Table(title=title, header_style="bold")
+    for col in ("flight", "declination (°)", "bearing (°)", "landing east (m)", "landing north (m)", "miss (m)"):
+        table.add_column(col, justify="right")
+    for n, it in enumerate(history, 1):
+        landed = not math.isnan(it.miss)
+        table.add_row(str(n), f"{it.declination:.2f}", f"{it.bearing:.1f}",
+                      f"{it.landing_x:.1f}" if landed else "—", f"{it.landing_y:.1f}" if landed else "—",
+                      f"{it.miss:.1f}" if landed else "did not land")
+    table.caption = f"target ({target[0]:.1f}, {target[1]:.1f}) m east, north of the pad"
+    return table
+
+
+def delivery_keys(result) -> dict[str, Any]:
+    """The keys delivery adds to ``summary.json`` (DESIGN §3)."""
+    return {
+        "declination_deg": round(result.declination_deg, 4),
+        "bearing_deg": round(result.bearing_deg, 4),
+        "iterations": result.iterations,
+        "miss_distance_m": round(result.miss_distance_m, 3),
+    }
+
+
+def write_outputs(result, folder: Path, target: tuple[float, float]) -> Path:
+    """The ``fly`` outputs of the final flight plus the delivery keys in summary.json."""
+    from rocketsim.flight.summary import flight_summary
+    from rocketsim.output.atomic import atomic_write_text
+
+    summary_path = folder / "summary.json"
+    try:
+        from rocketsim.output.flight_files import write_flight_outputs
+    except ModuleNotFoundError as exc:  # the writers are still being written: summary.json only
+        if exc.name != "rocketsim.output.flight_files":
+            raise
+        summary: dict[str, Any] = flight_summary(result.flight)
+    else:
+        write_flight_outputs(result.flight, folder, target=target)
+        if summary_path.is_file():  # keep what the fly writer put there, add the delivery keys
+            summary = json.loads(summary_path.read_text(encoding="utf-8"))
+        else:
+            summary = flight_summary(result.flight)
+    summary.update(delivery_keys(result))
+    summary["target"] = {"x_m": round(target[0], 3), "y_m": round(target[1], 3)}
+    folder.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(summary_path, json.dumps(summary, indent=2) + "\n")
+    return summary_path
+
+
+def deliver(
+    mission: Path = typer.Argument(DEFAULT_MISSION, help="Mission TOML file."),
+    target: Optional[str] = typer.Option(None, "--target", help="Target X,Y in m east,north of the pad, e.g. 300,-120."),
+    target_latlon: Optional[str] = typer.Option(None, "--target-latlon", help="Target LAT,LON in degrees (needs the site's coordinates)."),
+    tolerance: float = typer.Option(10.0, "--tolerance", help="Landing within this distance of the target, m."),
+    max_iter: int = typer.Option(20, "--max-iter", help="Most flights to try."),
+    max_declination: float = typer.Option(20.0, "--max-declination", help="Largest rail declination allowed, degrees."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="Output folder (default out/<mission stem>/)."),
+) -> None:
+    """Find the rail declination and bearing that land the rocket (upper stage) on a target."""
+    from rocketsim.deliver.solver import deliver as solve
+    from rocketsim.errors import DeliveryError
+    from rocketsim.flight.fly import prepare
+    from rocketsim.mission.loader import load_mission
+
+    if (target is None) == (target_latlon is None):
+        raise fail(EXIT_INPUT, "give the target with exactly one of --target X,Y or --target-latlon LAT,LON")
+    with guarded():
+        goal = parse_pair(target, "--target") if target is not None else None
+        loaded = load_mission(mission)
+        if goal is None:
+            goal = _target_from_latlon(loaded, target_latlon)
+            console.print(f"target {target_latlon} is ({goal[0]:.1f}, {goal[1]:.1f}) m east, north of the pad", markup=False)
+        prepared = prepare(loaded)
+        flights: list = []
+
+        def show(it) -> None:
+            flights.append(it)
+            console.print(_line(len(flights), it), markup=False, soft_wrap=True)
+
+        try:
+            result = solve(prepared, goal, tolerance_m=tolerance, max_iter=max_iter,
+                           max_declination_deg=max_declination, callback=show)
+        except DeliveryError as exc:
+            console.print(history_table(flights, goal, f"{loaded.name}: not delivered"))
+            raise fail(EXIT_DELIVERY, f"delivery failed: {exc}") from None
+        folder = output_dir(mission, out)
+        write_outputs(result, folder, goal)
+    console.print(history_table(result.history, goal, f"{loaded.name}: delivered"))
+    console.print(
+        f"rail setting: declination {result.declination_deg:.2f}°, bearing {result.bearing_deg:.1f}° → landing "
+        f"({result.landing[0]:.1f}, {result.landing[1]:.1f}) m, {result.miss_distance_m:.1f} m from the target "
+        f"after {result.iterations} flights", markup=False, soft_wrap=True)
+    console.print(f"outputs in {folder}/", markup=False)
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to the app."""
+    app.command()(deliver)
