@@ -39,51 +39,49 @@ from numba import njit
 
 from rocketsim.aero.compressibility import drag_compressibility, normal_force_compressibility
 from rocketsim.flight.tables import bilinear, interp_column, segment
-
-# Parameter vector layout of the 6-DOF phase.
-P_AREF = 0          # reference area, m²
-P_LREF = 1          # Reynolds length (rocket length), m
-P_CNA = 2           # normal-force slope, 1/rad (multipliers applied)
-P_XCP = 3           # centre of pressure from the nose tip, m
-P_CNA_SPREAD = 4    # Σ CNa_i (x_i − x_cp)², m² (pitch damping beyond the CP term)
-P_THRUST_MULT = 5   # thrust multiplier
-P_T_IGNITION = 6    # flight time at which the time table's t = 0 falls, s
-P_SITE_ALT = 7      # pad altitude above mean sea level, m
-P_RAIL_LEN = 8      # rail length, m
-P_RAIL_DIR = 9      # 9, 10, 11: unit vector up the rail
-P_RAIL_ORIGIN = 12  # 12, 13, 14: position at the start of the rail
-P_ON_RAIL = 15      # 1.0 while constrained to the rail
-P_DRAG_MODE = 16    # 0 DATCOM table, 1 constant Cd, 2 Cd(Mach) table(s)
-P_CD_MULT = 17      # drag multiplier
-P_CD_CONST = 18     # constant Cd for mode 1
-P_G0 = 19           # gravity at mean sea level, m/s²
-P_R_EARTH = 20      # Earth radius for g(h), m
-P_PARA_TIME0 = 21   # (3-DOF) unused in 6-DOF
-P_MASS = 22         # (3-DOF) stage mass, kg
-N_PARAMS = 24
-
-#: Columns of the diagnostics vector filled by :func:`evaluate6` (flight variables).
-D_AXIS = 0          # 0..2 rocket axis (world)
-D_VEL = 3           # 3..5 ground velocity
-D_OMEGA = 6         # 6..8 angular velocity (world)
-D_ACC = 9           # 9..11 linear acceleration
-D_ALPHA = 15        # angle of attack at the CG, rad
-D_ALPHA_CP = 16     # angle of attack at the CP, rad
-D_LEVER = 17        # moment arm x_cp − x_cg, m
-D_FORCE = 18        # 18..20 total force, N
-D_TORQUE = 21       # 21..23 total moment, N·m
-D_THRUST = 24
-D_MASS = 25
-D_CG = 26
-D_INERTIA = 27      # 27..29 Ixx, Iyy, Izz
-D_WIND = 30         # 30..32 air velocity
-D_RHO = 33
-D_TEMP = 34
-D_MACH = 35
-D_CD = 36
-D_RE = 37
-D_QDYN = 38
-N_DIAG = 40
+from rocketsim.flight.layout import (  # noqa: F401  (re-exported for the kernel's readers)
+    P_AREF,
+    P_LREF,
+    P_CNA,
+    P_XCP,
+    P_CNA_SPREAD,
+    P_THRUST_MULT,
+    P_T_IGNITION,
+    P_SITE_ALT,
+    P_RAIL_LEN,
+    P_RAIL_DIR,
+    P_RAIL_ORIGIN,
+    P_ON_RAIL,
+    P_DRAG_MODE,
+    P_CD_MULT,
+    P_CD_CONST,
+    P_G0,
+    P_R_EARTH,
+    P_PARA_TIME0,
+    P_MASS,
+    N_PARAMS,
+    D_AXIS,
+    D_VEL,
+    D_OMEGA,
+    D_ACC,
+    D_ALPHA,
+    D_ALPHA_CP,
+    D_LEVER,
+    D_FORCE,
+    D_TORQUE,
+    D_THRUST,
+    D_MASS,
+    D_CG,
+    D_INERTIA,
+    D_WIND,
+    D_RHO,
+    D_TEMP,
+    D_MACH,
+    D_CD,
+    D_RE,
+    D_QDYN,
+    N_DIAG,
+)
 
 GAS_CONSTANT_AIR = 287.05287  # J/(kg·K), USSA 1976 R*/M0
 GAMMA_AIR = 1.4

@@ -12,7 +12,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from rocketsim.atmosphere.table import AtmosphereTable
-from rocketsim.flight import dynamics as d
+from rocketsim.flight import layout as d
 from rocketsim.rocket.configuration import Configuration
 
 G0 = 9.80665  # m/s², standard gravity (USSA 1976)
@@ -43,7 +43,7 @@ NOMINAL = Perturbation()
 
 @dataclass(frozen=True, eq=False)
 class KernelInputs:
-    """Arrays for the compiled integrator (see ``rocketsim.flight.dynamics`` layout)."""
+    """Arrays for the compiled integrator (index layout in ``rocketsim.flight.layout``)."""
 
     params: np.ndarray
     timetable: np.ndarray

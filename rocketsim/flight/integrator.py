@@ -19,7 +19,8 @@ import math
 import numpy as np
 from numba import njit
 
-from rocketsim.flight.dynamics import N_DIAG, P_RAIL_DIR, P_RAIL_ORIGIN, evaluate3, evaluate6
+from rocketsim.flight.dynamics import evaluate3, evaluate6
+from rocketsim.flight.layout import N_DIAG, P_RAIL_DIR, P_RAIL_ORIGIN
 
 STATUS_EVENT = 0
 STATUS_T_END = 1

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rocketsim.atmosphere.table import AtmosphereTable
-from rocketsim.flight import dynamics as d
+from rocketsim.flight import layout as d
 from rocketsim.flight import integrator as ig
 from rocketsim.flight.inputs import G0, R_EARTH, KernelInputs
 
@@ -68,7 +68,7 @@ class Segment:
         return dys[:, 0:3]
 
     def diagnostics(self) -> tuple[np.ndarray, np.ndarray]:
-        """(derivatives, diagnostics) at each sample; columns as in ``rocketsim.flight.dynamics``."""
+        """(derivatives, diagnostics) at each sample; columns as in ``rocketsim.flight.layout``."""
         if self.kind == 6:
             i = self.inputs
             return ig.diagnostics(6, self.t, self.y, i.params, i.timetable, i.drag_alpha, i.drag_logre, i.drag_cd,

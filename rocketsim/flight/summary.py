@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from rocketsim.flight import dynamics as d
+from rocketsim.flight import layout as d
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.frames import vector_to_bearing
 from rocketsim.flight.legs import Leg

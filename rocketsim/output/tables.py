@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from rocketsim.flight import dynamics as d
+from rocketsim.flight import layout as d
 from rocketsim.flight.legs import Leg
 from rocketsim.flight.phases import Segment
 from rocketsim.output.atomic import atomic_open
