@@ -17,8 +17,10 @@ from rocketsim.flight.frames import vector_to_bearing
 from rocketsim.flight.legs import Leg
 
 
-def _r(x: float, digits: int = 4) -> float:
-    return float(round(float(x), digits))
+def _r(x: float, digits: int = 4) -> float | None:
+    """Rounded for JSON; a non-finite number (a failed run) becomes None (JSON null)."""
+    x = float(x)
+    return float(round(x, digits)) if math.isfinite(x) else None
 
 
 def _peaks(legs: list[Leg]) -> dict[str, float]:
