@@ -79,7 +79,7 @@ def path_summary(name: str, legs: list[Leg], site_altitude: float, ballistic_fai
     if rail is not None:
         out["rail_exit"] = {"time_s": _r(rail.time_s, 4), "speed_mps": _r(float(np.linalg.norm(rail.velocity)), 3)}
     out.update(_peaks(legs))
-    config = legs[0].config
+    config = legs[-1].config  # the stage's own configuration (the stack has its own entry)
     out["static_margin_cal"] = _r(config.static_margin(float(config.timetable.cg_m[0])), 3)
     out["static_margin_burnout_cal"] = _r(config.static_margin(float(config.timetable.cg_m[-1])), 3)
     out["descent_rate_mps"] = _descent_rates(legs[-1])

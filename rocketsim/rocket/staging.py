@@ -5,7 +5,7 @@ From ``[[stages]]`` (top first; positions from the nose tip of the stacked rocke
 * ``combined`` — every part of both stages; the booster motor burns; the upper motor is
   carried as an inert cylinder of its loaded mass and real size (manual §1.2.2). Upper-
   stage skin that the booster's body covers (a dart's boattail inside the interstage)
-  is not outer surface while stacked.
+  is not outer surface while stacked, and the packed canopies are plain mass.
 * ``upper`` — the upper stage as given; its motor lights ``ignition_delay`` s after
   separation (no motor: a boosted dart).
 * ``booster`` — the booster's parts plus its burnt-out motor as a cylinder of the dry
@@ -25,7 +25,7 @@ from rocketsim.rocket import geometry
 from rocketsim.rocket.configuration import Configuration, build_configuration
 from rocketsim.rocket.mass import MassProperties, airframe_mass_properties
 from rocketsim.rocket.motor import MotorMount
-from rocketsim.rocket.parts import Cylinder, FinSet, Part
+from rocketsim.rocket.parts import Cylinder, FinSet, Parachute, Part, PointMass
 
 _COVER_TOLERANCE_M = 1e-6
 
@@ -53,6 +53,11 @@ def _hide_covered(parts: tuple[Part, ...], cover: tuple[Part, ...]) -> tuple[Par
             q = replace(q, surface=False)
         out.append(q)
     return tuple(out)
+
+
+def _as_mass(parts: tuple[Part, ...]) -> tuple[Part, ...]:
+    """Packed canopies ride the stack as mass only (the stack itself never recovers)."""
+    return tuple(PointMass(q.mass, q.position, name=q.name) if isinstance(q, Parachute) else q for q in parts)
 
 
 def _shift(parts: tuple[Part, ...], dx: float) -> tuple[Part, ...]:
@@ -86,7 +91,7 @@ def staged_configurations(mission: Mission) -> dict[str, Configuration]:
     upper_carried = upper.parts + ((motor_as_cylinder(upper.motor, loaded=True),) if upper.motor else ())
     upper_air = airframe_mass_properties(upper_carried, upper.overrides if upper.motor is None else _carried(upper))
     booster_air = airframe_mass_properties(booster.parts, booster.overrides)
-    combined_parts = _hide_covered(upper_carried, booster.parts) + booster.parts
+    combined_parts = _as_mass(_hide_covered(upper_carried, booster.parts) + booster.parts)
     combined = build_configuration(
         "combined", combined_parts, booster.motor, AeroOverrides(), _as_overrides(combine_mass(upper_air, booster_air)),
         Recovery(0.0),
