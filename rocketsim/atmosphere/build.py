@@ -39,11 +39,6 @@ from rocketsim.atmosphere.isa import R_AIR, TOP_GEOMETRIC_M, isa, isa_table
 from rocketsim.atmosphere.table import AtmosphereTable, with_constant_wind
 from rocketsim.errors import InputError
 from rocketsim.formats.atmosphere_csv import read_atmosphere_csv
-from rocketsim.formats.era5 import read_era5
-from rocketsim.formats.f214 import read_f214
-from rocketsim.formats.metoffice import read_metoffice
-from rocketsim.formats.pp import read_pp_atmosphere
-from rocketsim.formats.sounding import read_sounding
 from rocketsim.mission.model import AtmosphereSpec, Site
 
 #: Row spacing of the ISA continuation above (and below) a source table, m.
@@ -81,16 +76,23 @@ def _build_table(spec: AtmosphereSpec, site: Site, source_label: str) -> Atmosph
 
 def _build_f214(spec: AtmosphereSpec, site: Site, source_label: str) -> AtmosphereTable:
     """An F214 CSV (feet, FROM direction, knots, °C); surface pressure 101325 Pa at MSL."""
+    from rocketsim.formats.f214 import read_f214
+
     return read_f214(_need_file(spec, source_label))
 
 
 def _build_sounding(spec: AtmosphereSpec, site: Site, source_label: str) -> AtmosphereTable:
     """A University of Wyoming TEXT:LIST sounding."""
+    from rocketsim.formats.sounding import read_sounding
+
     return read_sounding(_need_file(spec, source_label))
 
 
 def _build_era5(spec: AtmosphereSpec, site: Site, source_label: str) -> AtmosphereTable:
     """ERA5 pressure levels at the site's latitude/longitude and the spec's time."""
+    # Weather readers are imported when used: netCDF4 alone costs ~50 ms per process.
+    from rocketsim.formats.era5 import read_era5
+
     if site.latitude is None or site.longitude is None:
         raise InputError.single(
             source_label, "launch.site", "source 'era5' needs the site's latitude and longitude"
@@ -100,6 +102,8 @@ def _build_era5(spec: AtmosphereSpec, site: Site, source_label: str) -> Atmosphe
 
 def _build_metoffice(spec: AtmosphereSpec, site: Site, source_label: str) -> AtmosphereTable:
     """The six xconv NetCDF files of manual §2.1 (``files = {u, v, p_rho, ...}``) at the site."""
+    from rocketsim.formats.metoffice import read_metoffice
+
     if not isinstance(spec.files, dict):
         raise InputError.single(
             source_label, "atmosphere.files",
@@ -110,6 +114,8 @@ def _build_metoffice(spec: AtmosphereSpec, site: Site, source_label: str) -> Atm
 
 def _build_pp(spec: AtmosphereSpec, site: Site, source_label: str) -> AtmosphereTable:
     """Met Office PP files (``files = [...]``), fields found by STASH code, at the site."""
+    from rocketsim.formats.pp import read_pp_atmosphere
+
     if not isinstance(spec.files, (tuple, list)) or not spec.files:
         raise InputError.single(source_label, "atmosphere.files", "source 'pp' needs files = [ ... ] (PP paths)")
     return read_pp_atmosphere(tuple(spec.files), _need_time(spec, source_label), site)
