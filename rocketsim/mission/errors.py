@@ -13,11 +13,34 @@ from pydantic import BaseModel, ValidationError
 
 from rocketsim.errors import Problem
 
-_BOUND_WORDS = {"gt": ">", "ge": ">=", "lt": "<", "le": "<="}
+#: pydantic error kind → (comparison, ctx key).
+_BOUNDS = {
+    "greater_than": (">", "gt"),
+    "greater_than_equal": (">=", "ge"),
+    "less_than": ("<", "lt"),
+    "less_than_equal": ("<=", "le"),
+}
+#: Names pydantic puts in a ``loc`` for the member of a plain union; never TOML keys.
+_UNION_MEMBERS = {"datetime", "date", "str", "float", "int", "bool", "list", "dict", "tuple"}
+
+
+def _is_member_tag(item: Any, tags: set[str], previous_was_index: bool) -> bool:
+    if not isinstance(item, str):
+        return False
+    if previous_was_index and item in tags:
+        return True
+    return item in _UNION_MEMBERS or "[" in item
+
+
+def _key(item: str) -> str:
+    """A TOML key as typed: bare when it can be, else quoted (never a raw newline)."""
+    if item and all(c.isalnum() or c in "_-" for c in item):
+        return item
+    return '"' + item.encode("unicode_escape").decode("ascii").replace('"', '\\"') + '"'
 
 
 def key_path(loc: Iterable[Any], part_tags: Iterable[str] = ()) -> str:
-    """Render a pydantic ``loc`` as a TOML key path, dropping discriminator tags."""
+    """Render a pydantic ``loc`` as a TOML key path, dropping discriminator and union tags."""
     tags = set(part_tags)
     out = ""
     previous_was_index = False
@@ -26,12 +49,24 @@ def key_path(loc: Iterable[Any], part_tags: Iterable[str] = ()) -> str:
             out += f"[{item}]"
             previous_was_index = True
             continue
-        if previous_was_index and item in tags:
+        if _is_member_tag(item, tags, previous_was_index):
             previous_was_index = False
             continue
-        out += ("." if out else "") + str(item)
+        out += ("." if out else "") + _key(str(item))
         previous_was_index = False
     return out
+
+
+def _strip_tags(loc: tuple[Any, ...], tags: set[str]) -> tuple[Any, ...]:
+    out = []
+    previous_was_index = False
+    for item in loc:
+        if not isinstance(item, int) and _is_member_tag(item, tags, previous_was_index):
+            previous_was_index = False
+            continue
+        out.append(item)
+        previous_was_index = isinstance(item, int)
+    return tuple(out)
 
 
 def did_you_mean(word: str, choices: Iterable[str]) -> str:
@@ -69,8 +104,10 @@ def describe(error: dict[str, Any], allowed_keys: Iterable[str]) -> str:
         return f"unknown key{did_you_mean(error['loc'][-1], allowed_keys)}"
     if kind == "missing":
         return "missing required key"
-    if kind in _BOUND_WORDS:
-        return f"must be {_BOUND_WORDS[kind]} {ctx.get(kind)}, got {_show(value)}"
+    if kind in _BOUNDS:
+        word, key = _BOUNDS[kind]
+        bound = ctx.get(key)
+        return f"must be {word} {bound:g}, got {_show(value)}" if isinstance(bound, (int, float)) else f"must be {word} {bound}, got {_show(value)}"
     if kind == "union_tag_invalid":
         tags = [t.strip(" '") for t in str(ctx.get("expected_tags", "")).split(",")]
         return f"unknown part type {_show(ctx.get('tag'))}{did_you_mean(ctx.get('tag'), tags)}; expected one of {', '.join(tags)}"
@@ -93,6 +130,13 @@ def describe(error: dict[str, Any], allowed_keys: Iterable[str]) -> str:
         return f"must be a table, got {_show(value)}"
     if kind in ("list_type", "tuple_type"):
         return f"must be a list, got {_show(value)}"
+    if kind in ("datetime_type", "date_type", "datetime_parsing", "date_parsing", "datetime_from_date_parsing"):
+        return f"must be a TOML date-time such as 2024-06-08T12:00:00, got {_show(value)}"
+    if kind in ("too_short", "too_long"):
+        actual = ctx.get("actual_length")
+        bound = ctx.get("min_length") if kind == "too_short" else ctx.get("max_length")
+        word = "at least" if kind == "too_short" else "at most"
+        return f"must have {word} {bound} items, got {actual}"
     if kind == "value_error":
         return str(error.get("msg", "")).removeprefix("Value error, ")
     return str(error.get("msg", kind)).lower()
@@ -102,27 +146,63 @@ def _fields_of(model: type[BaseModel]) -> list[str]:
     return [info.alias or name for name, info in model.model_fields.items()]
 
 
+def _model_at(root: type[BaseModel], loc: tuple[Any, ...], data: Any, part_models: dict[str, type[BaseModel]]):
+    """The schema model that owns the key at ``loc`` (``loc`` without the key itself)."""
+    import typing
+
+    model: Any = root
+    node = data
+    for item in loc:
+        node = node[item] if isinstance(node, (dict, list)) and (isinstance(item, int) or item in node) else None
+        if isinstance(item, int):
+            if isinstance(node, dict) and isinstance(node.get("type"), str) and node["type"] in part_models:
+                model = part_models[node["type"]]
+            continue
+        field = model.model_fields.get(item) if isinstance(model, type) and issubclass(model, BaseModel) else None
+        if field is None:
+            field = next((f for f in getattr(model, "model_fields", {}).values() if f.alias == item), None)
+        if field is None:
+            return None
+        model = _inner_model(field.annotation, node, part_models, typing)
+        if model is None:
+            return None
+    return model
+
+
+def _inner_model(annotation: Any, node: Any, part_models: dict[str, type[BaseModel]], typing: Any):
+    if isinstance(node, dict) and isinstance(node.get("type"), str) and node["type"] in part_models:
+        return part_models[node["type"]]
+    stack = [annotation]
+    while stack:
+        a = stack.pop()
+        if isinstance(a, type) and issubclass(a, BaseModel):
+            return a
+        stack.extend(typing.get_args(a))
+    return None
+
+
 def validation_problems(
     exc: ValidationError,
     source: str,
     data: dict[str, Any],
     part_models: dict[str, type[BaseModel]],
     all_models: Iterable[type[BaseModel]],
+    root: type[BaseModel] | None = None,
 ) -> list[Problem]:
-    """All problems of one validation error, deduplicated, in file order."""
+    """All problems of one validation error, one per key path, in file order."""
     every_key = sorted({k for m in all_models for k in _fields_of(m)})
+    tags = set(part_models)
     problems: list[Problem] = []
     seen: set[str] = set()
     for err in exc.errors():
-        loc = tuple(err["loc"])
+        loc = _strip_tags(tuple(err["loc"]), tags)
         allowed: list[str] = every_key
-        # An unknown key inside a part: suggest from that part type's own keys.
-        if err["type"] == "extra_forbidden" and len(loc) >= 3:
-            parent = _lookup(data, tuple(x for x in loc[:-1] if x not in part_models))
-            if isinstance(parent, dict) and parent.get("type") in part_models:
-                allowed = _fields_of(part_models[parent["type"]])
-        line = str(Problem(source, key_path(loc, part_models), describe(err, allowed)))
-        if line not in seen:
-            seen.add(line)
-            problems.append(Problem(source, key_path(loc, part_models), describe(err, allowed)))
+        if err["type"] == "extra_forbidden":
+            owner = _model_at(root, loc[:-1], data, part_models) if root is not None else None
+            allowed = _fields_of(owner) if owner is not None else [k for k in every_key if k != loc[-1]]
+        path = key_path(loc, part_models)
+        if path in seen:
+            continue  # one line per key: the first alternative of a union says enough
+        seen.add(path)
+        problems.append(Problem(source, path, describe(err, allowed)))
     return problems

@@ -71,7 +71,7 @@ def parse_mission(text: str, source: str = "mission.toml", base_dir: Path | None
     try:
         validated = s.MissionSchema.model_validate(data)
     except ValidationError as exc:
-        raise InputError(validation_problems(exc, source, data, PART_SCHEMAS, _ALL_SCHEMAS)) from None
+        raise InputError(validation_problems(exc, source, data, PART_SCHEMAS, _ALL_SCHEMAS, s.MissionSchema)) from None
     problems = _structure_problems(validated, source)
     if problems:
         raise InputError(problems)
@@ -115,10 +115,39 @@ def _structure_problems(m: s.MissionSchema, source: str) -> list[Problem]:
             problems.append(Problem(source, "staging", "a staged mission needs a [staging] table with separation_time"))
         if m.recovery is not None:
             problems.append(Problem(source, "recovery", "staged missions give recovery per stage: [[stages]] recovery = { main_altitude = ... }"))
-        elif m.stages and m.stages[-1].motor is None:
+        if m.stages and m.stages[-1].motor is None:
             problems.append(Problem(source, f"stages[{len(m.stages) - 1}].motor", "the bottom stage (booster) needs a motor"))
     if m.rocket is not None and m.staging is not None:
         problems.append(Problem(source, "staging", "[staging] only goes with [[stages]]"))
+    problems += _atmosphere_problems(m, source)
+    return problems
+
+
+#: What each atmosphere source needs besides its name (DESIGN §5).
+_SOURCE_NEEDS: dict[str, tuple[str, ...]] = {
+    "isa": (),
+    "table": ("file",),
+    "f214": ("file",),
+    "sounding": ("file",),
+    "era5": ("file", "time", "site"),
+    "metoffice": ("files", "time", "site"),
+    "pp": ("files", "time", "site"),
+}
+
+
+def _atmosphere_problems(m: s.MissionSchema, source: str) -> list[Problem]:
+    a = m.atmosphere
+    problems: list[Problem] = []
+    for need in _SOURCE_NEEDS[a.source]:
+        if need == "site":
+            if m.launch.site.latitude is None or m.launch.site.longitude is None:
+                problems.append(Problem(source, "launch.site", f"atmosphere source {a.source!r} needs the site's latitude and longitude"))
+        elif getattr(a, need) is None:
+            problems.append(Problem(source, f"atmosphere.{need}", f"atmosphere source {a.source!r} needs {need}"))
+    if a.source == "metoffice" and a.files is not None and not isinstance(a.files, dict):
+        problems.append(Problem(source, "atmosphere.files", "source 'metoffice' needs files = { u, v, p_rho, p_theta, p_surface, temperature }"))
+    if a.source == "pp" and isinstance(a.files, dict):
+        problems.append(Problem(source, "atmosphere.files", "source 'pp' needs files = [ \"a.pp\", ... ]"))
     return problems
 
 

@@ -19,9 +19,10 @@ FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 
 
 class Strict(BaseModel):
-    """Base: unknown keys are errors; ints are accepted where floats are expected."""
+    """Base: unknown keys are errors; types are strict (no "1.65" for a number, no true for
+    a count) except that integers are accepted where floats are expected."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
 
 class SiteSchema(Strict):
@@ -165,7 +166,8 @@ class MotorSchema(Strict):
         return self
 
 
-MachTable = list[tuple[NonNegativeFloat, NonNegativeFloat]]
+#: [[Mach, Cd], ...] rows.
+MachTable = list[Annotated[list[NonNegativeFloat], Field(min_length=2, max_length=2)]]
 
 
 class AeroSchema(Strict):

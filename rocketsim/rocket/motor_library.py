@@ -170,7 +170,12 @@ def _suggestions(code: str, motors: list[Motor]) -> list[str]:
         by_key.setdefault(parsed.full, m.code)
         by_key.setdefault(parsed.core, m.code)
     keys = difflib.get_close_matches(_Code.of(code).full, list(by_key), n=6, cutoff=0.5)
-    return list(dict.fromkeys(by_key[k] for k in keys))[:4]
+    hints = list(dict.fromkeys(by_key[k] for k in keys))[:4]
+    if not hints:
+        # Nothing spelled alike: offer the motors of the same impulse class ("K9999" → K…).
+        letter = _Code.of(code).core[:1]
+        hints = sorted({m.code for m in motors if _Code.of(m.code).core[:1] == letter})[:6]
+    return hints
 
 
 def find_motor(

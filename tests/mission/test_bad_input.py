@@ -130,17 +130,12 @@ def test_missing_mission_file_is_exit_2(tmp_path):
     assert "Traceback" not in result.stdout + result.stderr
 
 
-@pytest.mark.xfail(strict=True, reason="loader bug: errors.describe maps pydantic v1 error kinds "
-                   "('gt', 'ge', ...) but pydantic v2 reports 'greater_than', 'greater_than_equal', ..., "
-                   "so bound errors read 'input should be greater than 0' without the value")
 def test_bound_message_names_the_value():
     """DESIGN §1's own example: ``rocket.parts[3].span: must be > 0, got -0.1``."""
     result = run_info(CORPUS / "geometry_negative_span.toml")
     assert "rocket.parts[2].span: must be > 0, got -0.08" in result.stderr
 
 
-@pytest.mark.xfail(strict=True, reason="loader/motor library bug: an unknown code with no close "
-                   "spelling (K9999) gets no suggestions, only '(18 motors searched; ...)'")
 def test_unknown_motor_suggests_motors():
     result = run_info(CORPUS / "motor_unknown_name.toml")
     line = next(ln for ln in result.stderr.splitlines() if "rocket.motor.name" in ln)

@@ -159,9 +159,6 @@ def test_mutated_real_mission(doc):
 NOSE = '{ type = "nose", shape = "conical", length = 0.4, diameter = 0.075, mass = 0.03, position = 0.0 }'
 
 
-@pytest.mark.xfail(strict=True, raises=TypeError, reason="loader bug: errors.validation_problems does "
-                   "`parent.get('type') in part_models` on an unhashable value -> TypeError (CLI: exit 1, "
-                   "'internal error ... unhashable type: list')")
 @pytest.mark.parametrize("text", [
     f'[launch]\nsite = {{ type = [] }}\n\n[rocket]\nparts = [ {NOSE} ]\n',
     f'[rocket]\nparts = [ {NOSE} ]\nmotor = {{ name = "K660", position = 0.0, type = {{ a = 1 }} }}\n',
@@ -182,8 +179,6 @@ def test_unmutated_base_round_trips():
     assert math.isclose(mission.stages[0].motor.position, 1.548)
 
 
-@pytest.mark.xfail(strict=True, reason="loader bug: an unknown quoted key is printed raw, so a key "
-                   "with a newline splits the problem over two lines (key paths should quote such keys)")
 def test_key_with_newline_stays_on_one_line():
     text = f'[mission]\n"a\\nb" = 1\n\n[rocket]\nparts = [ {NOSE} ]\n'
     try:

@@ -225,8 +225,6 @@ def test_motor_near_miss_suggests_k660():
     assert "K660" in lines[0]
 
 
-@pytest.mark.xfail(strict=True, reason="loader bug: suggestions for keys outside parts come from every "
-                   "table's keys, so a key that is valid elsewhere (mass, latitude) is 'suggested' to itself")
 @pytest.mark.parametrize("key", ["mass", "latitude", "position"])
 def test_no_suggestion_is_the_rejected_key_itself(key):
     lines = problems_of(mission_text(top=f"[launch]\nrail_length = 3.0\n{key} = 1.0\n"))
@@ -234,21 +232,16 @@ def test_no_suggestion_is_the_rejected_key_itself(key):
     assert _suggestion(line) != key, line
 
 
-@pytest.mark.xfail(strict=True, reason="loader bug: a bad atmosphere.time reports the union members' "
-                   "names as keys (atmosphere.time.datetime, atmosphere.time.date) instead of atmosphere.time")
 def test_bad_time_has_the_key_path_as_typed():
     lines = problems_of(mission_text(top='[atmosphere]\nsource = "isa"\ntime = "tomorrow"\n'))
     assert [ln.split(": ")[1] for ln in lines] == ["atmosphere.time"]
 
 
-@pytest.mark.xfail(strict=True, reason="loader gap: source = \"table\" with no file loads without complaint")
 def test_table_atmosphere_needs_a_file():
     lines = problems_of(mission_text(top='[atmosphere]\nsource = "table"\n'))
     assert any(ln.startswith("m.toml: atmosphere.file: ") or ln.startswith("m.toml: atmosphere: ") for ln in lines)
 
 
-@pytest.mark.xfail(strict=True, reason="loader bug: pydantic lax mode coerces true → 1, '3' → 3 and "
-                   "'yes' → True, so wrong TOML types load silently")
 @pytest.mark.parametrize("old, new, where", [
     ("count = 3", "count = true", "rocket.parts[2].count"),
     ("length = 1.2", 'length = "1.2"', "rocket.parts[1].length"),
