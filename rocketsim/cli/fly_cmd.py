@@ -53,8 +53,7 @@ def fly(
     as_json: bool = typer.Option(False, "--json", help="Print summary.json to stdout instead of the table."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing but errors."),
 ) -> None:
-    """Simulate one flight and its recovery; write ascent/descent CSVs, flight variables,
-    summary.json and trajectory.png."""
+    """Simulate one flight and its recovery (CSVs, flight variables, summary.json, trajectory.png)."""
     from rocketsim.flight.fly import fly as fly_mission
     from rocketsim.flight.summary import flight_summary
     from rocketsim.mission.loader import load_mission

@@ -1,12 +1,23 @@
 """The ``rocketsim`` command: a thin typer layer over the library (DESIGN §1).
 
-Each command lives in its own module and registers itself on :data:`app` here, so this
-file is only the list of commands.
+Each command lives in its own module with a ``register(app)`` function; this file is only
+the list of commands. The modules import the library inside their command functions, so
+``rocketsim --help`` stays fast.
 """
 
 from __future__ import annotations
 
 import typer
+
+from rocketsim.cli import (
+    atmosphere_cmd,
+    deliver_cmd,
+    fly_cmd,
+    import_cmd,
+    info_cmd,
+    monte_cmd,
+    motors_cmd,
+)
 
 app = typer.Typer(
     name="rocketsim",
@@ -16,19 +27,8 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-from rocketsim.cli import info_cmd, motors_cmd  # noqa: E402  (commands register on app)
-
-info_cmd.register(app)
-motors_cmd.register(app)
-
-for _optional in ("fly_cmd", "monte_cmd", "deliver_cmd", "import_cmd", "atmosphere_cmd"):
-    try:
-        _module = __import__(f"rocketsim.cli.{_optional}", fromlist=["register"])
-    except ModuleNotFoundError as _exc:  # a command still being written
-        if _exc.name != f"rocketsim.cli.{_optional}":
-            raise
-        continue
-    _module.register(app)
+for _command in (fly_cmd, monte_cmd, deliver_cmd, info_cmd, motors_cmd, import_cmd, atmosphere_cmd):
+    _command.register(app)
 
 
 def main() -> None:

@@ -17,11 +17,12 @@ def motors(pattern: str = typer.Argument("*", help="Shell-style filter on the mo
     with guarded():
         found = [m for m in list_motors() if fnmatch.fnmatch(m.code.upper(), pattern.upper())
                  or fnmatch.fnmatch(f"{m.manufacturer} {m.code}".upper(), pattern.upper())]
-    table = Table(show_header=True, header_style="bold")
-    for col, justify in (("manufacturer", "left"), ("code", "left"), ("impulse N·s", "right"), ("avg thrust N", "right"),
-                         ("burn s", "right"), ("Ø mm", "right"), ("length mm", "right"), ("loaded kg", "right"),
-                         ("propellant kg", "right")):
-        table.add_column(col, justify=justify)
+    table = Table(show_header=True, header_style="bold",
+                  caption="I total impulse, F̄ average thrust, L length, full = loaded mass, prop = propellant")
+    for col, justify in (("make", "left"), ("code", "left"), ("I N·s", "right"), ("F̄ N", "right"),
+                         ("burn s", "right"), ("Ø mm", "right"), ("L mm", "right"), ("full kg", "right"),
+                         ("prop kg", "right")):
+        table.add_column(col, justify=justify, no_wrap=True)
     for m in sorted(found, key=lambda m: (m.total_impulse_ns, m.code)):
         table.add_row(m.manufacturer, m.code, f"{m.total_impulse_ns:.0f}", f"{m.average_thrust_n:.0f}",
                       f"{m.burn_time_s:.2f}", f"{m.diameter_m * 1000:.0f}", f"{m.length_m * 1000:.0f}",
