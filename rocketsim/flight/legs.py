@@ -175,13 +175,12 @@ def recover(
     rows: list[list[float]] = []
     if drogue is not None:
         rows.append(_canopy_row(t0, drogue, perturbation.drogue_mult))
-    main_pending = main is not None
-    if main is not None and (h_main >= apogee_z or (drogue is None and h_main <= 0.0)):
+    main_open = main is not None and (h_main >= apogee_z or (drogue is None and h_main <= 0.0))
+    if main_open:
         rows.append(_canopy_row(t0, main, perturbation.main_mult))
-        main_pending = False
-    if main_pending and h_main <= 0.0:
+    main_pending = main is not None and not main_open and h_main > 0.0
+    if main is not None and not main_open and not main_pending:
         warnings.append(f"{config.name}: the main parachute never opens (main_altitude = 0 m); set [recovery] main_altitude")
-        main_pending = False
     t, y6 = t0, y0
     mass = mass_at(config, t0)
     if not rows:  # only a main, waiting for its altitude: fall as a rigid body
@@ -191,20 +190,27 @@ def recover(
         cause = _failure(fall, "in free fall before the main")
         if cause:
             return segments, events, cause, warnings
+        if fall.end == 1:  # reached the ground first (the main altitude is below the pad?)
+            events.append(_event(EventKind.GROUND, fall))
+            return segments, events, None, warnings
         t, y6 = fall.t_end, fall.y_end
         rows.append(_canopy_row(t, main, perturbation.main_mult))
-        main_pending = False
+        main_open, main_pending = True, False
         events.append(_event(EventKind.MAIN, fall))
     else:
-        events.append(_event(EventKind.DROGUE if drogue is not None else EventKind.MAIN, segments[-1] if segments else _point(t, y6, mass)))
+        at_apogee = _point(t, y6, mass)
+        if drogue is not None:
+            events.append(_event(EventKind.DROGUE, at_apogee))
+        if main_open:
+            events.append(_event(EventKind.MAIN, at_apogee))
     y = np.concatenate([y6[0:3], y6[7:10]])
     d_inputs = descent_inputs(atmosphere, site_altitude, mass)
     while True:
         ev = [(ig.EVENT_ALTITUDE, 0.0, -1)]
         if main_pending:
             ev.append((ig.EVENT_ALTITUDE, h_main, -1))
-        seg = under_canopy("drogue" if main_pending or drogue is not None and len(rows) == 1 else "main",
-                           d_inputs, np.array(rows), t, y, t + MAX_PHASE_S, ev, tolerance)
+        seg = under_canopy("main" if main_open else "drogue", d_inputs, np.array(rows), t, y, t + MAX_PHASE_S, ev,
+                           tolerance)
         segments.append(seg)
         cause = _failure(seg, "under canopy")
         if cause:
@@ -214,7 +220,7 @@ def recover(
             return segments, events, None, warnings
         t, y = seg.t_end, seg.y_end
         rows.append(_canopy_row(t, main, perturbation.main_mult))
-        main_pending = False
+        main_open, main_pending = True, False
         events.append(_event(EventKind.MAIN, seg))
 
 
