@@ -59,12 +59,14 @@ def fly(
     from rocketsim.mission.loader import load_mission
     from rocketsim.output.flight_files import write_flight_outputs
 
-    with guarded():
+    from rocketsim.cli.plot_worker import PlotWorker
+
+    with guarded(), PlotWorker() as plots:
         loaded = load_mission(mission)
         result = fly_mission(loaded, ballistic_failure=ballistic_failure)
         summary = flight_summary(result)
         folder = output_dir(mission, out)
-        write_flight_outputs(result, folder)
+        write_flight_outputs(result, folder, plot_writer=plots.write)
     if not quiet:
         for warning in result.warnings:
             error_console.print(f"warning: {warning}", markup=False)

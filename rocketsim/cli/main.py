@@ -7,6 +7,9 @@ the list of commands. The modules import the library inside their command functi
 
 from __future__ import annotations
 
+import os
+import sys
+
 import typer
 
 from rocketsim.cli import (
@@ -32,5 +35,19 @@ for _command in (fly_cmd, monte_cmd, deliver_cmd, info_cmd, motors_cmd, import_c
 
 
 def main() -> None:
-    """Console-script entry point."""
-    app()
+    """Console-script entry point.
+
+    Leaves with ``os._exit`` once the command's output is flushed: tearing down the
+    interpreter (numba's LLVM, matplotlib's modules) costs about 0.3 s and does nothing
+    for a finished command; every file is already closed and renamed into place.
+    """
+    code: int | str | None = 0
+    try:
+        app()
+    except SystemExit as exc:
+        code = exc.code
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    finally:
+        os._exit(code if isinstance(code, int) else (0 if code is None else 1))

@@ -3,6 +3,13 @@
 Writes ``runs.csv`` as runs finish, then ``summary.json``, ``trajectory.png``,
 ``landing.png``, ``apogee.png`` and ``landing.kml`` (site with latitude/longitude).
 Ctrl-C stops the runs, keeps every finished row and exits 130; ``--resume`` continues.
+
+``--scheduler tcp://HOST:8786`` (or ``local[:N]``) flies the runs on a Dask cluster
+(issue 9; :mod:`rocketsim.monte.cluster`, imported only then): the same runs.csv and
+figures as a local run, with the rows kept on disk rather than in memory. A lost cluster
+exits 130 like an interruption, every finished run kept. ``--radius R`` or
+``--boundary FILE`` adds the fraction of landings outside the safe area, with its 95 %
+Wilson interval.
 """
 
 from __future__ import annotations
@@ -29,9 +36,10 @@ def _seed(seed: int | None, mission, runs_csv: Path, resume: bool, n: int) -> in
         return int(mission.monte["seed"])
     if resume:
         from rocketsim.flight.fly import prepare
-        from rocketsim.monte.runner import columns_for, leg_names, read_runs
+        from rocketsim.monte.runner import columns_for, leg_names
+        from rocketsim.monte.runsfile import file_seed
 
-        found, _ = read_runs(runs_csv, columns_for(leg_names(prepare(mission))), None, n)
+        found = file_seed(runs_csv, columns_for(leg_names(prepare(mission))), n)
         if found is not None:
             return found
     return secrets.randbits(63)
@@ -89,7 +97,32 @@ def _results_table(summary: dict, title: str) -> Table:
         prob = (39.3, 86.5, 95.0)[k]
         row(f"{label} ellipse ({prob} %)", ell)
     row("largest landing distance", lambda s: num(s["landing"]["max_distance_m"]))
+    if "exceedance" in summary:
+        label = summary["exceedance"]["area"]["label"]
+        row(f"outside {label}", _exceedance_cell)
     return table
+
+
+def _exceedance_cell(s: dict) -> str:
+    e = s.get("exceedance")
+    if e is None or e["fraction"] is None:
+        return "—"
+    lo, hi = e["ci95"]
+    return (f"{100 * e['fraction']:.3g} % ({e['n_outside']:,} of {e['n_landed']:,}; "
+            f"95 % CI {100 * lo:.3g}–{100 * hi:.3g} %, Wilson)")
+
+
+def _safe_area(boundary: Path | None, radius: float | None):
+    from rocketsim.errors import InputError
+    from rocketsim.monte.accumulate import SafeArea
+
+    if boundary is not None and radius is not None:
+        raise InputError.single("--boundary/--radius", "", "give one safe area, not both")
+    if boundary is not None:
+        return SafeArea.from_csv(boundary)
+    if radius is not None:
+        return SafeArea.circle(radius)
+    return None
 
 
 def monte(
@@ -106,6 +139,11 @@ def monte(
     wind_sigma: Path | None = typer.Option(None, "--wind-sigma", help="Wind GP covariance: 15×15 (CSV/text)."),
     ballistic_failure: bool = typer.Option(False, "--ballistic-failure", help="No canopy opens (manual §3.5)."),
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted run from its runs.csv."),
+    scheduler: str | None = typer.Option(None, "--scheduler", help="Fly the runs on a Dask cluster: tcp://HOST:8786, "
+                                         "or local[:N] for N local worker processes (default 2)."),
+    chunk_size: int | None = typer.Option(None, "--chunk-size", min=1, help="Runs per cluster task (default 200)."),
+    boundary: Path | None = typer.Option(None, "--boundary", help="Safe-area polygon: CSV of x_m,y_m (m east/north of the pad)."),
+    radius: float | None = typer.Option(None, "--radius", help="Safe area: a circle of this radius (m) about the pad."),
     out: Path | None = typer.Option(None, "-o", "--out", help="Output folder (default out/<mission stem>/)."),
     as_json: bool = typer.Option(False, "--json", help="Print summary.json to stdout instead of the table."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing but errors."),
@@ -127,12 +165,22 @@ def monte(
         model = uncertainty_model(loaded, overrides)
         count = n if n is not None else int((loaded.monte or {}).get("n", 500))
         run_seed = _seed(seed, loaded, runs_csv, resume, count)
+        area = _safe_area(boundary, radius)
         prepared = prepare(loaded)
+        if scheduler is not None:
+            from rocketsim.monte.cluster import import_distributed, parse_scheduler
+
+            parse_scheduler(scheduler)
+            import_distributed()  # exit 2 with the install hint before any work
         reporter = _Reporter(count, quiet or as_json)
         start = time.perf_counter()
         try:
-            runs = run_monte_carlo(prepared, model, n=count, seed=run_seed, runs_csv=runs_csv, jobs=jobs,
-                                   ballistic_failure=ballistic_failure, resume=resume, progress=reporter)
+            if scheduler is None:
+                runs = run_monte_carlo(prepared, model, n=count, seed=run_seed, runs_csv=runs_csv, jobs=jobs,
+                                       ballistic_failure=ballistic_failure, resume=resume, progress=reporter)
+            else:
+                runs = _cluster_runs(prepared, model, count, run_seed, runs_csv, scheduler, ballistic_failure,
+                                     resume, chunk_size, reporter)
         except KeyboardInterrupt:
             reporter.stop()
             raise fail(EXIT_INTERRUPTED, f"interrupted: the finished runs are in {runs_csv} "
@@ -140,7 +188,7 @@ def monte(
         finally:
             reporter.stop()
         elapsed = time.perf_counter() - start
-        summary, written = write_monte_outputs(runs, loaded, folder, model.as_dict())
+        summary, written = write_monte_outputs(runs, loaded, folder, model.as_dict(), area=area)
     if as_json:
         console.print_json(json.dumps(summary))
         return
@@ -151,6 +199,18 @@ def monte(
     for failure in summary["failures"][:5]:
         error_console.print(f"run {failure['index']} failed: {failure['reason']}", markup=False)
     console.print(f"wrote {runs_csv} and {', '.join(p.name for p in written)} in {folder}", markup=False, soft_wrap=True)
+
+
+def _cluster_runs(prepared, model, count, run_seed, runs_csv, scheduler, ballistic_failure, resume, chunk_size, reporter):
+    from rocketsim.monte.cluster import ClusterError, run_monte_carlo_cluster
+
+    try:
+        return run_monte_carlo_cluster(prepared, model, n=count, seed=run_seed, runs_csv=runs_csv, scheduler=scheduler,
+                                       ballistic_failure=ballistic_failure, resume=resume, chunk_size=chunk_size,
+                                       progress=reporter)
+    except ClusterError as exc:
+        reporter.stop()
+        raise fail(EXIT_INTERRUPTED, str(exc), f"continue with --resume --seed {run_seed}") from None
 
 
 def register(app: typer.Typer) -> None:

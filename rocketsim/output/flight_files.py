@@ -13,9 +13,10 @@ import json
 import os
 from pathlib import Path
 
+from typing import Callable
+
 from rocketsim.flight.summary import flight_summary
-from rocketsim.output.atomic import atomic_write_text, save_figure
-from rocketsim.output.plots import trajectory_figure
+from rocketsim.output.atomic import atomic_write_text
 from rocketsim.output.tables import ascent_table, descent_table, flight_variables, write_csv
 
 STAGED_ASCENTS = ("combined", "booster", "upper")
@@ -44,10 +45,27 @@ def _planned(result) -> list[tuple[str, str, object]]:
 _TABLES = {"ascent": ascent_table, "descent": descent_table, "variables": flight_variables}
 
 
+def write_trajectory_png(result, path: str | os.PathLike[str], target: tuple[float, float] | None = None) -> Path:
+    """Render ``trajectory.png`` of ``result`` to ``path`` atomically."""
+    # matplotlib (with mplot3d) is imported here, when a plot is drawn: it is the largest
+    # import of a ``rocketsim fly`` process.
+    from rocketsim.output.atomic import save_figure
+    from rocketsim.output.plots import trajectory_figure
+
+    return save_figure(trajectory_figure(result, target=target), path, dpi=FIGURE_DPI)
+
+
+#: Something that draws the trajectory: (result, path, target) → path written.
+PlotWriter = Callable[..., Path]
+
+
 def write_flight_outputs(result, out_dir: str | os.PathLike[str],
-                         target: tuple[float, float] | None = None) -> list[Path]:
+                         target: tuple[float, float] | None = None,
+                         plot_writer: PlotWriter = write_trajectory_png) -> list[Path]:
     """Write the flight's files into ``out_dir`` (created, parents too) and return their
-    paths in writing order. ``target`` (east, north in m) is marked on the plot.
+    paths in writing order. ``target`` (east, north in m) is marked on the plot;
+    ``plot_writer`` draws ``trajectory.png`` (the CLI passes one that renders in a helper
+    process).
 
     Each file is written atomically, so an interruption leaves every file either complete
     or absent (or at its previous content).
@@ -59,5 +77,5 @@ def write_flight_outputs(result, out_dir: str | os.PathLike[str],
         headers, array = _TABLES[kind](leg)
         written.append(write_csv(folder / name, headers, array))
     written.append(atomic_write_text(folder / "summary.json", summary_json(result)))
-    written.append(save_figure(trajectory_figure(result, target=target), folder / "trajectory.png", dpi=FIGURE_DPI))
+    written.append(plot_writer(result, folder / "trajectory.png", target))
     return written

@@ -1,0 +1,83 @@
+"""Draw ``trajectory.png`` in a forked helper process that imports matplotlib meanwhile.
+
+A warm ``rocketsim fly`` spends about 0.5 s importing matplotlib's 3-D toolkit and about
+0.4 s waking the compiled kernel. Forking a helper at the start of the command lets the
+two overlap on separate cores (issue 3's target: a whole warm ``fly`` in ≤ 1.5 s). The
+parent sends the finished :class:`FlightResult` through a pipe; the child draws and writes
+the PNG atomically, then exits. If fork is unavailable, or the child fails for any reason,
+the parent draws the plot itself, so a problem shows up exactly as it would without the
+helper. The child never prints: it leaves with ``os._exit``.
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+from pathlib import Path
+from types import TracebackType
+
+
+def _child(read_fd: int) -> None:
+    code = 1
+    try:
+        from rocketsim.output import plots  # noqa: F401  (the slow import, done while the parent flies)
+        from rocketsim.output.flight_files import write_trajectory_png
+
+        with os.fdopen(read_fd, "rb") as pipe:
+            data = pipe.read()
+        if data:
+            result, path, target = pickle.loads(data)
+            write_trajectory_png(result, path, target)
+        code = 0
+    except BaseException:  # noqa: BLE001 - any failure: the parent redraws and reports it
+        code = 1
+    finally:
+        os._exit(code)
+
+
+class PlotWorker:
+    """Context manager; ``worker.write(result, path, target)`` is a ``PlotWriter``."""
+
+    def __init__(self) -> None:
+        self._pid: int | None = None
+        self._write_fd: int | None = None
+
+    def __enter__(self) -> "PlotWorker":
+        if hasattr(os, "fork"):
+            read_fd, write_fd = os.pipe()
+            pid = os.fork()
+            if pid == 0:
+                os.close(write_fd)
+                _child(read_fd)
+            os.close(read_fd)
+            self._pid, self._write_fd = pid, write_fd
+        return self
+
+    def write(self, result, path: Path, target: tuple[float, float] | None = None) -> Path:
+        """Have the helper draw the plot; draw it here if the helper cannot."""
+        from rocketsim.output.flight_files import write_trajectory_png
+
+        if self._pid is None or self._write_fd is None:
+            return write_trajectory_png(result, path, target)
+        try:
+            payload = pickle.dumps((result, Path(path), target), protocol=pickle.HIGHEST_PROTOCOL)
+            with os.fdopen(self._write_fd, "wb") as pipe:
+                self._write_fd = None
+                pipe.write(payload)
+        except (OSError, pickle.PicklingError):
+            pass
+        ok = self._reap()
+        return Path(path) if ok and Path(path).exists() else write_trajectory_png(result, path, target)
+
+    def _reap(self) -> bool:
+        if self._write_fd is not None:
+            os.close(self._write_fd)
+            self._write_fd = None
+        if self._pid is None:
+            return False
+        _, status = os.waitpid(self._pid, 0)
+        self._pid = None
+        return os.waitstatus_to_exitcode(status) == 0
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None) -> None:
+        self._reap()
