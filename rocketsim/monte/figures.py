@@ -16,6 +16,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from rocketsim.flight.fly import FlightResult
+from rocketsim.monte.accumulate import SafeArea
 from rocketsim.monte.statistics import Ellipse, LegStatistics
 from rocketsim.output import plot_style as ps
 
@@ -74,8 +75,26 @@ def trajectory_figure(nominal: FlightResult, stats: Mapping[str, LegStatistics])
     return fig
 
 
-def landing_figure(stats: Mapping[str, LegStatistics], title: str, n_runs: int, n_failed: int) -> Figure:
-    """Landing points, the 1σ/2σ/95 % ellipses labelled with their probability, the pad."""
+def _count_label(s: LegStatistics, points: int) -> str:
+    """``(n)``, or ``(random 19 873 of 99 412 shown)`` for a subsampled scatter."""
+    if s.sampled:
+        return f"(random {points:,} of {s.n:,} shown)".replace(",", " ")
+    return f"({s.n})"
+
+
+def _area_outline(ax, area: SafeArea) -> None:
+    if area.radius_m is not None:
+        t = np.linspace(0.0, 2.0 * np.pi, 361)
+        pts = np.column_stack([area.radius_m * np.cos(t), area.radius_m * np.sin(t)])
+    else:
+        pts = np.vstack([area.polygon, area.polygon[:1]])
+    ax.plot(pts[:, 0], pts[:, 1], color="black", linestyle="-.", linewidth=1.3, label=f"safe area: {area.label}", zorder=3)
+
+
+def landing_figure(stats: Mapping[str, LegStatistics], title: str, n_runs: int, n_failed: int,
+                   area: SafeArea | None = None) -> Figure:
+    """Landing points, the 1σ/2σ/95 % ellipses labelled with their probability, the pad
+    (and the safe area's outline when given). A subsampled scatter says so in its legend."""
     fig = Figure(figsize=(7.5, 7.0))
     ax = fig.add_subplot()
     single = list(stats) == ["main"]
@@ -83,7 +102,7 @@ def landing_figure(stats: Mapping[str, LegStatistics], title: str, n_runs: int, 
         colour = "tab:blue" if single else ps.leg_colour(leg)
         word = "landing points" if single else f"{_STAGE_WORDS.get(leg, leg)} landings"
         ax.scatter(s.landing[:, 0], s.landing[:, 1], s=9, color=colour, alpha=0.55, linewidths=0,
-                   label=f"{word} ({s.n})", zorder=2)
+                   label=f"{word} {_count_label(s, len(s.landing))}", zorder=2)
         if s.n:
             ax.scatter([s.mean[0]], [s.mean[1]], marker="+", s=90, color="black", linewidths=1.4, zorder=4)
         for k, e in enumerate(s.ellipses):
@@ -98,6 +117,8 @@ def landing_figure(stats: Mapping[str, LegStatistics], title: str, n_runs: int, 
                         textcoords="offset points", ha=ha, va=va, fontsize=ps.FONT_SIZE - 1,
                         color=ecolour, bbox={"boxstyle": "round,pad=0.15", "facecolor": "white",
                                              "edgecolor": "none", "alpha": 0.75}, zorder=5)
+    if area is not None:
+        _area_outline(ax, area)
     ax.scatter([0.0], [0.0], marker="^", s=80, color=ps.PAD_COLOUR, label="launch pad", zorder=6)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("East of the pad (m)")
@@ -117,8 +138,9 @@ def apogee_figure(stats: Mapping[str, LegStatistics], title: str) -> Figure:
         colour = "tab:blue" if single else ps.leg_colour(leg)
         word = "apogees" if single else f"{_STAGE_WORDS.get(leg, leg)} apogees"
         a = s.apogee
+        shown = f"; random {len(a):,} of {s.n:,} shown".replace(",", " ") if s.sampled else ""
         ax.scatter(a[:, 0], a[:, 1], a[:, 2], s=8, color=colour, alpha=0.6, depthshade=False,
-                   label=f"{word}: {s.apogee_mean_m:,.0f} ± {s.apogee_std_m:,.0f} m (mean ± sd)")
+                   label=f"{word}: {s.apogee_mean_m:,.0f} ± {s.apogee_std_m:,.0f} m (mean ± sd{shown})")
     ax.view_init(elev=20.0, azim=-60.0)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.05), ncol=1, fontsize=ps.FONT_SIZE - 0.5)
     ax.set_title(f"{title}\napogee spread (m from the pad; axes not to one scale)", fontsize=ps.FONT_SIZE + 1.5)

@@ -75,6 +75,8 @@ def landing_kml(stats: Mapping[str, LegStatistics], latitude: float, longitude: 
     for leg, s in stats.items():
         folder = ET.SubElement(doc, "Folder")
         ET.SubElement(folder, "name").text = "landings" if leg == "main" else f"{leg} landings"
+        if s.sampled:
+            ET.SubElement(folder, "description").text = f"a random {len(s.landing)} of the {s.n} landings"
         lat, lon = to_lat_lon(s.landing[:, 0], s.landing[:, 1], latitude, longitude)
         for i, (a, b) in enumerate(zip(lat, lon)):
             _placemark(folder, f"{i}", f"pt_{leg}", float(a), float(b))

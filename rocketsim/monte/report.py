@@ -12,23 +12,30 @@ from typing import Any
 from rocketsim.mission.model import Mission
 from rocketsim.monte.figures import apogee_figure, landing_figure, trajectory_figure
 from rocketsim.monte.kml import landing_kml
-from rocketsim.monte.runner import MonteRuns
-from rocketsim.monte.statistics import leg_statistics, monte_summary
+from rocketsim.monte.accumulate import SafeArea
+from rocketsim.monte.runner import MonteRuns, StreamedRuns
+from rocketsim.monte.statistics import accumulate, statistics_from, summary_from
 from rocketsim.output.atomic import atomic_write_text, save_figure
 
 
-def write_monte_outputs(runs: MonteRuns, mission: Mission, out_dir: str | Path,
-                        model: dict[str, Any] | None = None, plots: bool = True) -> tuple[dict[str, Any], list[Path]]:
-    """Write the summary and figures into ``out_dir``; returns (summary, paths written)."""
+def write_monte_outputs(runs: MonteRuns | StreamedRuns, mission: Mission, out_dir: str | Path,
+                        model: dict[str, Any] | None = None, plots: bool = True,
+                        area: SafeArea | None = None) -> tuple[dict[str, Any], list[Path]]:
+    """Write the summary and figures into ``out_dir``; returns (summary, paths written).
+
+    One streaming pass over the runs (in memory, or runs.csv for :class:`StreamedRuns`)
+    gives every figure; ``area`` adds the fraction landing outside it.
+    """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    summary = monte_summary(runs, mission.name, model)
+    acc = accumulate(runs, area)
+    summary = summary_from(acc, mission.name, model)
     written = [atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")]
-    stats = {leg: leg_statistics(runs, leg) for leg in runs.legs}
+    stats = statistics_from(acc)
     if plots:
         n_failed = summary["n_failed"]
         written.append(save_figure(trajectory_figure(runs.nominal, stats), out / "trajectory.png"))
-        written.append(save_figure(landing_figure(stats, mission.name, len(runs.rows), n_failed), out / "landing.png"))
+        written.append(save_figure(landing_figure(stats, mission.name, summary["n_runs"], n_failed, area), out / "landing.png"))
         written.append(save_figure(apogee_figure(stats, mission.name), out / "apogee.png"))
     site = mission.launch.site
     if site.latitude is not None and site.longitude is not None:

@@ -15,19 +15,23 @@
 * ``resume=True`` reads the existing file, keeps its complete rows with the same seed and
   columns, runs only the missing indices, and finally rewrites the file (atomically) in
   index order, so it equals an uninterrupted run's file byte for byte.
+
+The pieces a second engine needs are public: :class:`RunJob` (flies one run or a chunk
+into rows), :func:`columns_for` / :func:`leg_names` (the layout) and
+:mod:`rocketsim.monte.runsfile` (ordered appends, resume, reorder). The Dask runner
+(:mod:`rocketsim.monte.cluster`) uses exactly these, so its rows are the same bytes.
 """
 
 from __future__ import annotations
 
 import csv
-import io
 import math
 import multiprocessing as mp
 import os
 import queue
 import signal
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -37,8 +41,11 @@ from rocketsim.errors import InputError
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import FlightResult, PreparedMission, fly
 from rocketsim.monte.uncertainty import RunDraw, UncertaintyModel, draw_run
+from rocketsim.monte.runsfile import OrderedWriter, csv_line, open_for_append, read_runs, rewrite_in_order
 from rocketsim.monte.wind import profile
-from rocketsim.output.atomic import atomic_write_text
+
+__all__ = ["COMMON_COLUMNS", "LEG_COLUMNS", "MonteRuns", "Progress", "RunJob", "StreamedRuns", "columns_for",
+           "csv_line", "default_jobs", "leg_names", "read_runs", "run_monte_carlo"]
 
 COMMON_COLUMNS: tuple[str, ...] = (
     "index", "seed", "status", "reason",
@@ -97,6 +104,38 @@ class MonteRuns:
         j = self.columns.index("status")
         return np.array([self.rows[i][j] == "ok" for i in sorted(self.rows)], dtype=bool)
 
+    @property
+    def n(self) -> int:
+        """Number of runs."""
+        return len(self.rows)
+
+    def iter_rows(self) -> Iterator[list[str]]:
+        """The rows in index order (what the statistics stream over)."""
+        for i in sorted(self.rows):
+            yield self.rows[i]
+
+
+@dataclass(frozen=True, eq=False)
+class StreamedRuns:
+    """Finished runs kept only on disk (bounded memory at any n): ``runs_csv`` holds rows
+    0…n−1 in index order. Same statistics interface as :class:`MonteRuns`."""
+
+    columns: tuple[str, ...]
+    legs: tuple[str, ...]
+    n: int
+    seed: int
+    nominal: FlightResult
+    runs_csv: Path
+    resumed: int = 0
+    failed: int = 0
+
+    def iter_rows(self) -> Iterator[list[str]]:
+        """The rows of runs.csv in index order, streamed from the file."""
+        with open(self.runs_csv, newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            next(reader, None)
+            yield from reader
+
 
 def _num(value: float | None) -> str:
     if value is None or not math.isfinite(value):
@@ -129,8 +168,9 @@ def _leg_fields(result: FlightResult, name: str) -> list[str]:
 
 
 @dataclass(frozen=True, eq=False)
-class _Job:
-    """What a worker needs to fly any run (inherited through fork, never pickled)."""
+class RunJob:
+    """What a worker needs to fly any run: inherited through fork by the local runner,
+    pickled once per worker by the Dask one. A row depends only on (job, index)."""
 
     prepared: PreparedMission
     model: UncertaintyModel
@@ -155,6 +195,10 @@ class _Job:
             status, reason = "failed", f"{type(exc).__name__}: {exc}"
         return self._row(draw, result, status, reason)
 
+    def run_chunk(self, indices: Iterable[int]) -> list[tuple[int, list[str]]]:
+        """Fly the runs ``indices``: [(index, row), ...]."""
+        return [(int(i), self.run(int(i))) for i in indices]
+
     def _row(self, draw: RunDraw, result: FlightResult | None, status: str, reason: str) -> list[str]:
         pad_e = pad_n = 0.0
         if draw.wind_x is not None and draw.wind_y is not None:
@@ -167,91 +211,26 @@ class _Job:
         return row
 
 
-def _csv_line(fields: Sequence[str]) -> str:
-    buf = io.StringIO()
-    csv.writer(buf, lineterminator="\n").writerow(fields)
-    return buf.getvalue()
-
-
-def read_runs(path: Path, columns: Sequence[str], seed: int | None, n: int) -> tuple[int | None, dict[int, list[str]]]:
-    """The complete rows of an existing runs.csv (for ``--resume``) and its seed.
-
-    Rows with another field count (a line cut short), an index outside 0…n−1 or a
-    duplicate index are dropped; a different header or seed is an :class:`InputError`.
-    """
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            lines = list(csv.reader(f))
-    except FileNotFoundError:
-        return seed, {}
-    if not lines:
-        return seed, {}
-    if tuple(lines[0]) != tuple(columns):
-        raise InputError.single(str(path), "", "was written for another mission layout (its columns differ); "
-                                "remove it or run without --resume")
-    i_seed = list(columns).index("seed")
-    rows: dict[int, list[str]] = {}
-    for fields in lines[1:]:
-        if len(fields) != len(columns):
-            continue
-        try:
-            index, row_seed = int(fields[0]), int(fields[i_seed])
-        except ValueError:
-            continue
-        if seed is None:
-            seed = row_seed
-        if row_seed != seed:
-            raise InputError.single(str(path), "", f"was made with seed {row_seed}, not {seed}; "
-                                    "resume with the same --seed or run without --resume")
-        if 0 <= index < n and index not in rows:
-            rows[index] = fields
-    return seed, rows
-
-
-class _OrderedWriter:
-    """Appends rows to an open file in the order of ``todo``, buffering early arrivals."""
-
-    def __init__(self, handle, todo: Sequence[int]) -> None:
-        self.handle = handle
-        self.todo = list(todo)
-        self.next = 0
-        self.buffer: dict[int, list[str]] = {}
-
-    def add(self, index: int, row: list[str]) -> None:
-        self.buffer[index] = row
-        while self.next < len(self.todo) and self.todo[self.next] in self.buffer:
-            self.handle.write(_csv_line(self.buffer.pop(self.todo[self.next])))
-            self.next += 1
-        self.handle.flush()
-
-    def drain(self) -> None:
-        """Write whatever is still buffered (out of order) after an interruption."""
-        for index in sorted(self.buffer):
-            self.handle.write(_csv_line(self.buffer[index]))
-        self.buffer.clear()
-        self.handle.flush()
-
-
 def _chunks(indices: Sequence[int], jobs: int, chunk_size: int | None) -> list[list[int]]:
     size = chunk_size or max(1, min(25, len(indices) // (jobs * 8) or 1))
     return [list(indices[k : k + size]) for k in range(0, len(indices), size)]
 
 
-def _worker(job: _Job, tasks, results) -> None:  # runs in a forked child
+def _worker(job: RunJob, tasks, results) -> None:  # runs in a forked child
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops us
     while True:
         chunk = tasks.get()
         if chunk is None:
             return
-        results.put([(i, job.run(i)) for i in chunk])
+        results.put(job.run_chunk(chunk))
 
 
-def _serial(job: _Job, chunks: list[list[int]]) -> Iterable[list[tuple[int, list[str]]]]:
+def _serial(job: RunJob, chunks: list[list[int]]) -> Iterable[list[tuple[int, list[str]]]]:
     for chunk in chunks:
-        yield [(i, job.run(i)) for i in chunk]
+        yield job.run_chunk(chunk)
 
 
-def _parallel(job: _Job, chunks: list[list[int]], jobs: int) -> Iterable[list[tuple[int, list[str]]]]:
+def _parallel(job: RunJob, chunks: list[list[int]], jobs: int) -> Iterable[list[tuple[int, list[str]]]]:
     ctx = mp.get_context("fork")
     tasks, results = ctx.Queue(), ctx.Queue()
     for chunk in chunks:
@@ -323,23 +302,20 @@ def run_monte_carlo(
     if "fork" not in mp.get_all_start_methods():
         jobs = 1  # without fork the workers could not inherit the prepared mission
     nominal = fly(prepared, ballistic_failure=ballistic_failure)  # also loads the kernel before forking
-    job = _Job(prepared, model, seed, legs, ballistic_failure)
+    job = RunJob(prepared, model, seed, legs, ballistic_failure)
     todo = [i for i in range(n) if i not in done]
     chunks = _chunks(todo, jobs, chunk_size)
     resumed = len(done)
     failed = sum(1 for r in done.values() if r[2] != "ok")
     start = time.perf_counter()
-    path.parent.mkdir(parents=True, exist_ok=True)
     rows = dict(done)
-    with open(path, "a" if resume and done else "w", newline="", encoding="utf-8") as handle:
-        if not (resume and done):
-            handle.write(_csv_line(columns))
-        writer = _OrderedWriter(handle, todo)
+    with open_for_append(path, columns, appending=bool(resume and done)) as handle:
+        writer = OrderedWriter(handle, todo)
         batches = _serial(job, chunks) if jobs == 1 or len(chunks) == 1 else _parallel(job, chunks, min(jobs, len(chunks)))
         try:
             for batch in batches:
                 for index, row in batch:
-                    writer.add(index, row)
+                    writer.add(index, [row])
                     rows[index] = row
                     failed += row[2] != "ok"
                 if progress is not None:
@@ -348,5 +324,5 @@ def run_monte_carlo(
             writer.drain()
             raise
     if resume and done:  # restore index order: the same bytes as an uninterrupted run
-        atomic_write_text(path, "".join(_csv_line(r) for r in [list(columns)] + [rows[i] for i in sorted(rows)]))
+        rewrite_in_order(path, columns, seed, n)
     return MonteRuns(columns, legs, rows, seed, nominal, resumed)

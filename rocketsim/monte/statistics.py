@@ -9,6 +9,12 @@ for "2σ" (k = 2) — not the 68 % and 95 % of one dimension. The 95 % ellipse h
 k = √(−2 ln 0.05) ≈ 2.448.
 
 Orientation: the major axis's bearing in degrees clockwise from north, in [0, 180).
+
+Every figure comes from one streaming pass over the rows in index order
+(:mod:`rocketsim.monte.accumulate`), so a local run, a resumed one and a Dask one give the
+same numbers, and memory does not grow with the number of runs: ``LegStatistics.landing``
+and ``.apogee`` hold the points the plots show (every run, or a random subset beyond
+``PLOT_SAMPLE`` runs).
 """
 
 from __future__ import annotations
@@ -19,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from rocketsim.monte.runner import MonteRuns
+from rocketsim.monte.accumulate import LegAccumulator, MonteAccumulator, SafeArea, wilson_interval
 
 #: Mahalanobis radii reported: the manual's 1σ and 2σ, and the 95 % ellipse.
 ELLIPSE_SIGMAS: tuple[float, ...] = (1.0, 2.0, math.sqrt(-2.0 * math.log(0.05)))
@@ -74,73 +80,126 @@ def inside(points: np.ndarray, mean: np.ndarray, cov: np.ndarray, k: float) -> n
     return np.einsum("ij,jk,ik->i", d, np.linalg.pinv(cov), d) <= k * k
 
 
+@dataclass(frozen=True)
+class Exceedance:
+    """Landings outside the safe area: ``outside`` of ``n`` landed runs, with the 95 %
+    Wilson score interval of the fraction."""
+
+    area: SafeArea
+    n: int
+    outside: int
+
+    @property
+    def fraction(self) -> float:
+        return self.outside / self.n if self.n else math.nan
+
+    @property
+    def ci95(self) -> tuple[float, float]:
+        return wilson_interval(self.outside, self.n)
+
+    def as_dict(self) -> dict[str, Any]:
+        lo, hi = self.ci95
+        return {"area": self.area.as_dict(), "n_landed": self.n, "n_outside": self.outside,
+                "fraction": _f(self.fraction), "ci95": [lo, hi], "ci_method": "Wilson score interval (Wilson 1927)"}
+
+
 @dataclass(frozen=True, eq=False)
 class LegStatistics:
-    """One stage's (or the single rocket's) dispersion over its successful runs."""
+    """One stage's (or the single rocket's) dispersion over its successful runs.
+
+    ``landing`` (m east/north) and ``apogee`` (m east/north/up) are the points to plot:
+    every successful run, or a random subset of them when ``sampled``.
+    """
 
     name: str
     n: int
-    landing: np.ndarray  # (n, 2) m east/north
-    apogee: np.ndarray  # (n, 3) m east/north/up
+    landing: np.ndarray  # (k, 2) m east/north
+    apogee: np.ndarray  # (k, 3) m east/north/up
     mean: np.ndarray
     cov: np.ndarray
     ellipses: tuple[Ellipse, ...]
     max_distance_m: float
     apogee_mean_m: float
     apogee_std_m: float
+    apogee_max_m: float = math.nan
+    sampled: bool = False
+    exceedance: Exceedance | None = None
 
     def as_dict(self) -> dict[str, Any]:
         """``landing``, ``ellipses``, ``apogee`` as in DESIGN §3 (None where undefined)."""
-        return {
+        apo_max = self.apogee_max_m
+        if not math.isfinite(apo_max) and len(self.apogee):
+            apo_max = float(np.max(self.apogee[:, 2]))
+        out = {
             "landing": {"mean_x_m": _f(self.mean[0]), "mean_y_m": _f(self.mean[1]),
                         "cov_m2": [[_f(v) for v in row] for row in self.cov], "max_distance_m": _f(self.max_distance_m)},
             "ellipses": [e.as_dict() for e in self.ellipses],
-            "apogee": {"mean_m": _f(self.apogee_mean_m), "std_m": _f(self.apogee_std_m),
-                       "max_m": _f(float(np.max(self.apogee[:, 2])) if self.n else math.nan)},
+            "apogee": {"mean_m": _f(self.apogee_mean_m), "std_m": _f(self.apogee_std_m), "max_m": _f(apo_max)},
             "max_landing_distance_m": _f(self.max_distance_m),
         }
+        if self.exceedance is not None:
+            out["exceedance"] = self.exceedance.as_dict()
+        return out
 
 
 def _f(value: float) -> float | None:
     return float(value) if math.isfinite(value) else None
 
 
-def leg_statistics(runs: MonteRuns, leg: str) -> LegStatistics:
-    """Statistics of ``leg`` ("main", "upper", "booster") over the runs with status ok."""
-    prefix = "" if leg == "main" else f"{leg}_"
-    ok = runs.ok()
-    land = np.column_stack([runs.column(prefix + "landing_x_m"), runs.column(prefix + "landing_y_m")])[ok]
-    apo = np.column_stack([runs.column(prefix + c) for c in ("apogee_x_m", "apogee_y_m", "apogee_alt_m")])[ok]
-    land = land[np.all(np.isfinite(land), axis=1)]
-    apo = apo[np.all(np.isfinite(apo), axis=1)]
-    n = len(land)
-    mean = land.mean(axis=0) if n else np.full(2, math.nan)
-    cov = np.cov(land.T, ddof=1) if n >= 2 else np.zeros((2, 2))
+def _leg_result(name: str, acc: LegAccumulator, sampled: bool) -> LegStatistics:
+    land, apo = acc.landing, acc.apogee
+    n = land.n
+    mean = land.mean.copy() if n else np.full(2, math.nan)
+    cov = land.cov()
     found = tuple(ellipses(mean, cov)) if n >= 2 else ()
-    dist = float(np.max(np.hypot(land[:, 0], land[:, 1]))) if n else math.nan
-    apo_mean = float(apo[:, 2].mean()) if len(apo) else math.nan
-    apo_std = float(apo[:, 2].std(ddof=1)) if len(apo) >= 2 else math.nan
-    return LegStatistics(leg, n, land, apo, mean, cov, found, dist, apo_mean, apo_std)
+    dist = acc.max_distance if n else math.nan
+    apo_mean = float(apo.mean[0]) if apo.n else math.nan
+    apo_std = float(math.sqrt(max(apo.cov()[0, 0], 0.0))) if apo.n >= 2 else math.nan
+    apo_max = acc.max_apogee if apo.n else math.nan
+    points = np.concatenate(acc.sample_landing) if acc.sample_landing else np.zeros((0, 2))
+    apogees = np.concatenate(acc.sample_apogee) if acc.sample_apogee else np.zeros((0, 3))
+    exceed = Exceedance(acc.area, n, acc.outside) if acc.area is not None else None
+    return LegStatistics(name, n, points, apogees, mean, cov, found, dist, apo_mean, apo_std, apo_max, sampled, exceed)
 
 
-def monte_summary(runs: MonteRuns, mission_name: str, model: dict[str, Any] | None = None) -> dict[str, Any]:
-    """``summary.json`` of a Monte Carlo (DESIGN §3).
+def accumulate(runs, area: SafeArea | None = None) -> MonteAccumulator:
+    """One streaming pass over ``runs`` (a ``MonteRuns`` or ``StreamedRuns``: anything
+    with ``columns``, ``legs``, ``n``, ``seed`` and ``iter_rows()`` in index order)."""
+    return MonteAccumulator(runs.columns, runs.legs, runs.n, runs.seed, area).add_all(runs.iter_rows())
+
+
+def statistics_from(acc: MonteAccumulator) -> dict[str, LegStatistics]:
+    """Each leg's :class:`LegStatistics` from a finished accumulator."""
+    return {leg: _leg_result(leg, a, acc.sampled) for leg, a in acc.legs_acc.items()}
+
+
+def leg_statistics(runs, leg: str) -> LegStatistics:
+    """Statistics of ``leg`` ("main", "upper", "booster") over the runs with status ok."""
+    return statistics_from(accumulate(runs))[leg]
+
+
+def summary_from(acc: MonteAccumulator, mission_name: str, model: dict[str, Any] | None = None) -> dict[str, Any]:
+    """``summary.json`` of a Monte Carlo (DESIGN §3) from a finished accumulator.
 
     Single stage: the keys at the top level. Staged: per stage under ``stages.upper`` and
     ``stages.booster`` (each with its ``name``), and the upper stage's figures repeated at
-    the top level.
+    the top level. With a safe area, ``exceedance`` (per stage) gives the landings outside
+    it, their fraction and its 95 % Wilson interval.
     """
-    status = runs.columns.index("status")
-    reason = runs.columns.index("reason")
-    failures = [{"index": i, "reason": runs.rows[i][reason]} for i in sorted(runs.rows) if runs.rows[i][status] != "ok"]
-    out: dict[str, Any] = {"mission": mission_name, "n_runs": len(runs.rows), "n_failed": len(failures), "seed": runs.seed}
-    stats = {leg: leg_statistics(runs, leg) for leg in runs.legs}
-    if runs.legs == ("main",):
+    out: dict[str, Any] = {"mission": mission_name, "n_runs": acc.n_runs, "n_failed": acc.n_failed, "seed": acc.seed}
+    stats = statistics_from(acc)
+    if acc.legs == ("main",):
         out.update(stats["main"].as_dict())
     else:
         out.update(stats["upper"].as_dict())
         out["stages"] = {leg: {"name": leg, "n_ok": s.n, **s.as_dict()} for leg, s in stats.items()}
     if model is not None:
         out["uncertainty"] = model
-    out["failures"] = failures[:50]
+    out["failures"] = list(acc.failures)
     return out
+
+
+def monte_summary(runs, mission_name: str, model: dict[str, Any] | None = None,
+                  area: SafeArea | None = None) -> dict[str, Any]:
+    """``summary.json`` of a Monte Carlo (see :func:`summary_from`)."""
+    return summary_from(accumulate(runs, area), mission_name, model)

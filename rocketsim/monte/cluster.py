@@ -1,0 +1,224 @@
+"""Monte Carlo runs on a Dask cluster (issue 9): 10⁵–10⁶ runs with bounded client memory.
+
+The rows are the local runner's: :class:`rocketsim.monte.runner.RunJob` flies them and
+:mod:`rocketsim.monte.runsfile` writes them, so ``runs.csv`` is byte for byte the file
+``run_monte_carlo`` writes for the same mission, model, seed and n, whatever the cluster
+size or chunk size (run i's numbers depend only on (seed, i)).
+
+* ``scheduler``: ``"local"`` / ``"local:N"`` starts a :class:`distributed.LocalCluster` of
+  N single-threaded worker processes here (default 2); anything else is a scheduler
+  address (``tcp://host:8786``) of a running cluster (``dask scheduler`` + ``dask worker``,
+  dask-jobqueue, Kubernetes), or an existing ``distributed.Client``.
+* The job (prepared mission with its derived tables, uncertainty model, seed; ~50 kB)
+  goes to the cluster once, as the result of one small task that every chunk depends on:
+  a worker fetches it from a peer when it first needs it and keeps it in memory, and the
+  chunks get a reference, not a pickle. Not ``client.scatter``: scattered data dies with
+  the workers holding it ("lost scattered data, which can't be recovered"), a task's
+  result is recomputed by the scheduler. The flight kernel is numba-compiled (or loaded
+  from numba's cache) once per worker process, on its first run, and stays loaded.
+* Runs go out in chunks of ``chunk_size`` (default :data:`DEFAULT_CHUNK`). At most
+  ``max_in_flight`` chunks beyond the first unwritten one are submitted, so the reorder
+  buffer and the futures the client holds are bounded, not proportional to n.
+* Chunks are written in index order as they finish and flushed. A lost worker's chunks
+  are re-run by the scheduler (``retries``); if the scheduler connection drops, or a
+  chunk keeps failing, or the caller interrupts, every finished chunk (buffered ones
+  too) is on disk and :class:`ClusterError` (or the interruption) propagates;
+  ``resume=True`` then flies only the missing runs and rewrites the file in index order.
+* Dask is imported only here, when this runner is used.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import os
+import time
+import uuid
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from rocketsim.errors import InputError, RocketsimError
+from rocketsim.flight.fly import PreparedMission, fly
+from rocketsim.monte.runner import Progress, RunJob, StreamedRuns, columns_for, leg_names
+from rocketsim.monte.runsfile import OrderedWriter, open_for_append, rewrite_in_order, scan_runs
+from rocketsim.monte.uncertainty import UncertaintyModel
+
+#: Runs per task: a few hundred keeps the scheduler's per-task cost (~1 ms) far below a
+#: chunk's flying time (~4 ms a run).
+DEFAULT_CHUNK = 200
+#: Local cluster size for ``"local"`` without ``:N``.
+DEFAULT_LOCAL_WORKERS = 2
+#: How often the scheduler re-runs a chunk whose worker died (on top of Dask's own
+#: ``allowed-failures``) before the run stops.
+RETRIES = 3
+INSTALL_HINT = "pip install 'rocketsim[cluster]'"
+
+
+class ClusterError(RocketsimError):
+    """The cluster was lost mid-run (scheduler connection dropped, a chunk kept failing).
+    Every finished run is in runs.csv; ``resume=True`` continues."""
+
+
+def import_distributed():
+    """``distributed``, or an :class:`InputError` saying how to install it."""
+    try:
+        import distributed
+    except ImportError:
+        raise InputError.single("--scheduler", "", f"needs Dask distributed, which is not installed: {INSTALL_HINT}") from None
+    return distributed
+
+
+def parse_scheduler(text: str) -> tuple[str, Any]:
+    """``("local", N)`` for ``local`` / ``local:N``, else ``("address", text)``."""
+    text = text.strip()
+    if text == "local" or text.startswith("local:"):
+        count = text.partition(":")[2] or str(DEFAULT_LOCAL_WORKERS)
+        if not count.isdigit() or int(count) < 1:
+            raise InputError.single("--scheduler", "", f"'local:N' needs a worker count N >= 1, got {text!r}")
+        return "local", int(count)
+    if not text:
+        raise InputError.single("--scheduler", "", "is empty; give tcp://HOST:PORT or local[:N]")
+    return "address", text
+
+
+@contextmanager
+def connect(scheduler: Any, timeout_s: float = 30.0) -> Iterator[Any]:
+    """A ``distributed.Client`` for ``scheduler`` (see the module docstring), closed on
+    exit unless the caller passed their own client."""
+    distributed = import_distributed()
+    if isinstance(scheduler, distributed.Client):
+        yield scheduler
+        return
+    kind, value = parse_scheduler(str(scheduler))
+    cluster = None
+    try:
+        if kind == "local":
+            cluster = distributed.LocalCluster(n_workers=value, threads_per_worker=1, processes=True,
+                                               dashboard_address=None, silence_logs=logging.ERROR)
+            client = distributed.Client(cluster)
+        else:
+            client = distributed.Client(value, timeout=timeout_s)
+    except (OSError, TimeoutError) as exc:
+        if cluster is not None:
+            cluster.close()
+        raise InputError.single("--scheduler", "", f"cannot connect to the Dask scheduler {value}: {exc}") from None
+    try:
+        yield client
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def _job(job: RunJob) -> RunJob:
+    """The task whose result every chunk depends on: the job itself."""
+    return job
+
+
+def _run_chunk(job: RunJob, indices: list[int]) -> list[list[str]]:
+    """The task: fly a chunk on a worker (module level, so workers import it by name)."""
+    return [row for _, row in job.run_chunk(indices)]
+
+
+class _Window:
+    """Chunks submitted so far, never more than ``limit`` past the first unwritten one."""
+
+    def __init__(self, client, job_ref, todo: np.ndarray, size: int, limit: int, pending) -> None:
+        self.client, self.job_ref, self.todo, self.size, self.limit = client, job_ref, todo, size, limit
+        self.count = math.ceil(len(todo) / size)
+        self.submitted = 0
+        self.pending = pending  # distributed.as_completed
+        self.live: dict[str, tuple[int, Any]] = {}  # key -> (chunk number, future)
+        self.token = uuid.uuid4().hex[:12]
+
+    def fill(self, written: int) -> None:
+        while self.submitted < self.count and self.submitted < written + self.limit:
+            k = self.submitted
+            indices = self.todo[k * self.size : (k + 1) * self.size].tolist()
+            future = self.client.submit(_run_chunk, self.job_ref, indices, key=f"rocketsim-monte-{self.token}-{k}",
+                                        pure=False, retries=RETRIES)
+            self.live[future.key] = (k, future)
+            self.pending.add(future)
+            self.submitted += 1
+
+
+def _cancel_quietly(client, futures) -> None:
+    try:
+        client.cancel(list(futures))
+    except Exception:  # noqa: BLE001 - the connection may be gone already; nothing left to save
+        pass
+
+
+def run_monte_carlo_cluster(
+    prepared: PreparedMission,
+    model: UncertaintyModel,
+    *,
+    n: int,
+    seed: int,
+    runs_csv: str | os.PathLike[str],
+    scheduler: Any = "local",
+    ballistic_failure: bool = False,
+    resume: bool = False,
+    chunk_size: int | None = None,
+    max_in_flight: int | None = None,
+    progress: Callable[[Progress], None] | None = None,
+) -> StreamedRuns:
+    """Fly runs 0…n−1 on a Dask cluster, streaming ``runs_csv``; the rows stay on disk.
+
+    Same arguments and the same file as :func:`rocketsim.monte.runner.run_monte_carlo`,
+    plus ``scheduler``, ``chunk_size`` (runs per task) and ``max_in_flight`` (chunks
+    submitted ahead of the first unwritten one; default 4 per worker thread, at least 8).
+    """
+    if n < 1:
+        raise InputError.single(prepared.mission.source_label, "monte.n", f"must be >= 1, got {n}")
+    if chunk_size is not None and chunk_size < 1:
+        raise InputError.single("--chunk-size", "", f"must be >= 1, got {chunk_size}")
+    import_distributed()  # the install hint before any work
+    path = Path(runs_csv)
+    legs = leg_names(prepared)
+    columns = columns_for(legs)
+    done, failed = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0)
+    resumed = int(done.sum())
+    nominal = fly(prepared, ballistic_failure=ballistic_failure)
+    todo = np.flatnonzero(~done)
+    job = RunJob(prepared, model, seed, legs, ballistic_failure)
+    size = chunk_size or DEFAULT_CHUNK
+    finished = resumed
+    start = time.perf_counter()
+    with connect(scheduler) as client:
+        distributed = import_distributed()
+        threads = sum(client.nthreads().values()) or 1
+        limit = max_in_flight or max(8, 4 * threads)
+        job_ref = client.submit(_job, job, key=f"rocketsim-monte-job-{uuid.uuid4().hex[:12]}", pure=False, retries=RETRIES)
+        pending = distributed.as_completed()
+        window = _Window(client, job_ref, todo, size, limit, pending)
+        with open_for_append(path, columns, appending=resume and resumed > 0) as handle:
+            writer = OrderedWriter(handle, range(window.count))
+            try:
+                window.fill(0)
+                for future in pending:
+                    k, _ = window.live.pop(future.key)
+                    try:
+                        rows = future.result()
+                    except Exception as exc:  # noqa: BLE001 - any task or connection failure
+                        raise ClusterError(f"the Dask cluster failed after {finished} of {n} runs "
+                                           f"({type(exc).__name__}: {exc}); the finished runs are in {path}") from exc
+                    future.release()
+                    writer.add(k, rows)
+                    finished += len(rows)
+                    failed += sum(r[2] != "ok" for r in rows)
+                    if progress is not None:
+                        progress(Progress(finished, n, failed, resumed, time.perf_counter() - start))
+                    window.fill(writer.written)
+            except BaseException:
+                writer.drain()
+                _cancel_quietly(client, [f for _, f in window.live.values()])
+                raise
+    if resumed:
+        rewrite_in_order(path, columns, seed, n)
+    return StreamedRuns(columns, legs, n, seed, nominal, path, resumed, failed)
+
