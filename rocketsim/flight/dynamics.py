@@ -5,15 +5,18 @@ first, body→world), linear momentum P (world, kg·m/s), angular momentum L (wo
 kg·m²/s) — manual §4, PHYSICS.md §1. 3-DOF state (6): X and P of a stage under canopy.
 
 The functions only read precomputed tables (mass/inertia/thrust vs time, drag vs α and
-Reynolds, the atmosphere vs altitude) and a parameter vector whose layout is the ``P_*``
-indices below; they never allocate tables or touch Python objects. Forces and moments
+Reynolds, the atmosphere vs altitude) and a parameter vector laid out as the ``P_*``
+indices of ``rocketsim.flight.layout``; they never allocate tables or touch Python objects. Forces and moments
 (PHYSICS.md §3, with its [Q] faults fixed):
 
 * air-relative velocity V = U − W, where W is the air's velocity (DESIGN §4);
 * thrust along the axis; gravity g0·(R/(R+h))² with h above mean sea level;
 * axial drag −Cd(α, Re)·K_D(M)·½ρ|V|²·A·cos α along the axis (Cd from the DATCOM table,
   compressibility K_D from ``rocketsim.aero.compressibility``; an override Cd is used as
-  given), so it opposes the axial part of the airspeed, not the ground speed [Q fixed];
+  given), so it opposes the axial part of the airspeed, not the ground speed [Q fixed].
+  The DATCOM Cd(α) rise (Mandell's α² and α³ terms) is kept as the toolbox has it, so at
+  incidence a part of the normal force's induced drag is counted twice; at the few degrees
+  of a stable flight this is a small fraction of Cd0;
 * normal force CNa·K_N(M)·½ρ|V_cp|²·A·sin α_cp at the CP, where V_cp = V + ω × r_cp is
   the air velocity seen at the CP: this carries the aerodynamic damping (PHYSICS §3.5);
 * a pitch-damping moment −½ρ|V|A·Σ CNa_i (x_i − x̄_cp)²·ω⊥, the part of the Barrowman
