@@ -17,8 +17,6 @@ from __future__ import annotations
 import csv
 import io
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +24,7 @@ import numpy as np
 from rocketsim.atmosphere.table import COLUMNS, AtmosphereTable
 from rocketsim.formats._csvtext import data_lines
 from rocketsim.errors import InputError, Problem
+from rocketsim.output.atomic import atomic_write_text
 
 #: Stop collecting problems after this many (a wrong file would otherwise give thousands).
 MAX_PROBLEMS = 20
@@ -127,14 +126,4 @@ def write_atmosphere_csv(table: AtmosphereTable, path: Path | str) -> Path:
 
     An interrupted write never leaves a half-written ``path`` (DESIGN §1). Returns the path.
     """
-    path = Path(path)
-    text = format_atmosphere_csv(table)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
-            handle.write(text)
-        os.replace(tmp_name, path)
-    except BaseException:
-        Path(tmp_name).unlink(missing_ok=True)
-        raise
-    return path
+    return atomic_write_text(path, format_atmosphere_csv(table))

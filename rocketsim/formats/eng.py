@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import os
 import re
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -31,6 +30,7 @@ from rocketsim.formats.motor_curve import (
     decode_text,
     parse_number,
 )
+from rocketsim.output.atomic import atomic_write_text
 from rocketsim.rocket.motor import Motor
 
 #: Factor from each .eng quantity's file unit to SI.
@@ -202,18 +202,4 @@ def format_eng(motor: Motor) -> str:
 
 def write_eng(motor: Motor, path: str | os.PathLike[str]) -> None:
     """Write one motor as a ``.eng`` file atomically (temporary file, then rename)."""
-    target = Path(path)
-    text = format_eng(motor)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, target)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    atomic_write_text(path, format_eng(motor))

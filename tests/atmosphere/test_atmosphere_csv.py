@@ -96,12 +96,12 @@ def test_missing_file_is_input_error(tmp_path: Path) -> None:
 def test_writer_is_atomic(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     target = tmp_path / "t.csv"
     target.write_text("old\n")
-    import rocketsim.formats.atmosphere_csv as mod
+    import rocketsim.output.atomic as atomic  # the writer goes through the shared atomic writer
 
     def boom(src: str, dst: str) -> None:
         raise OSError("disk full")
 
-    monkeypatch.setattr(mod.os, "replace", boom)
+    monkeypatch.setattr(atomic.os, "replace", boom)
     with pytest.raises(OSError):
         write_atmosphere_csv(isa_table(top_m=1000.0), target)
     assert target.read_text() == "old\n"  # untouched
