@@ -70,3 +70,12 @@ def output_dir(mission_path: Path, out: Path | None) -> Path:
 def is_terminal() -> bool:
     """True when stdout is an interactive terminal (progress bars) rather than a pipe."""
     return sys.stdout.isatty()
+
+
+def note_first_compile(quiet: bool) -> None:
+    """Say so on stderr when the flight kernel must be compiled (first run after install)."""
+    from rocketsim.flight.integrator import kernel_cached
+
+    if not quiet and not kernel_cached():
+        error_console.print("compiling the flight kernel (first run after install, about 30 s; later runs start at once)…",
+                            markup=False)

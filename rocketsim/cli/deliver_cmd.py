@@ -18,7 +18,16 @@ from typing import Any, Optional
 import typer
 from rich.table import Table
 
-from rocketsim.cli.common import DEFAULT_MISSION, EXIT_DELIVERY, EXIT_INPUT, console, fail, guarded, output_dir
+from rocketsim.cli.common import (
+    DEFAULT_MISSION,
+    EXIT_DELIVERY,
+    EXIT_INPUT,
+    console,
+    fail,
+    guarded,
+    note_first_compile,
+    output_dir,
+)
 from rocketsim.errors import InputError
 
 
@@ -129,6 +138,7 @@ def deliver(
         if goal is None:
             goal = _target_from_latlon(loaded, target_latlon)
             console.print(f"target {target_latlon} is ({goal[0]:.1f}, {goal[1]:.1f}) m east, north of the pad", markup=False)
+        note_first_compile(False)
         prepared = prepare(loaded)
         flights: list = []
 

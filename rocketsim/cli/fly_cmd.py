@@ -9,7 +9,16 @@ from typing import Any
 import typer
 from rich.table import Table
 
-from rocketsim.cli.common import DEFAULT_MISSION, EXIT_SIMULATION, console, error_console, fail, guarded, output_dir
+from rocketsim.cli.common import (
+    DEFAULT_MISSION,
+    EXIT_SIMULATION,
+    console,
+    error_console,
+    fail,
+    guarded,
+    note_first_compile,
+    output_dir,
+)
 
 
 def _fmt(value: Any, spec: str, unit: str = "") -> str:
@@ -63,6 +72,7 @@ def fly(
 
     with guarded(), PlotWorker() as plots:
         loaded = load_mission(mission)
+        note_first_compile(quiet or as_json)
         result = fly_mission(loaded, ballistic_failure=ballistic_failure)
         summary = flight_summary(result)
         folder = output_dir(mission, out)

@@ -24,6 +24,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from rocketsim.cli.common import (
+    note_first_compile,
     DEFAULT_MISSION, EXIT_INTERRUPTED, console, error_console, fail, guarded, is_terminal, output_dir,
 )
 
@@ -160,6 +161,7 @@ def monte(
     reporter: _Reporter | None = None
     with guarded():
         loaded = load_mission(mission)
+        note_first_compile(quiet or as_json)
         overrides = {"cd_mult": cd_mult, "cp_mult": cp_mult, "cn_mult": cn_mult, "cdd_mult": cdd_mult,
                      "cdp_mult": cdp_mult, "wind_mu": wind_mu, "wind_sigma": wind_sigma}
         model = uncertainty_model(loaded, overrides)

@@ -257,3 +257,19 @@ def diagnostics(kind, ts, ys, p, timetable, drag_alpha, drag_logre, drag_cd, mac
     for i in range(m):
         _rhs(kind, ts[i], ys[i], dys[i], diags[i], p, timetable, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, atmos, canopies)
     return dys, diags
+
+
+def kernel_cached() -> bool:
+    """True when numba's on-disk cache holds the compiled integrator (so the first flight
+    of a process takes well under a second rather than tens of seconds compiling).
+
+    Reads numba's cache index location; if that cannot be determined, answers True (the
+    caller only uses this to decide whether to say "compiling …").
+    """
+    try:
+        index = integrate._cache._cache_file._index_path  # numba internals: best effort
+    except AttributeError:
+        return True
+    import os
+
+    return os.path.exists(index)
