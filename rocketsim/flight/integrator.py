@@ -81,9 +81,11 @@ def _dense(theta, r1, r2, r3, r4, r5, out):
 
 @njit(cache=True)
 def _crossed(g0, g1, direction):
-    if direction >= 0 and g0 < 0.0 and g1 >= 0.0:
+    # A phase that starts exactly on the level (a stage resting on the ground) counts
+    # as crossing it as soon as it moves the event's way.
+    if direction >= 0 and g0 <= 0.0 and g1 > 0.0 or direction >= 0 and g0 < 0.0 and g1 == 0.0:
         return True
-    if direction <= 0 and g0 > 0.0 and g1 <= 0.0:
+    if direction <= 0 and g0 >= 0.0 and g1 < 0.0 or direction <= 0 and g0 > 0.0 and g1 == 0.0:
         return True
     return False
 

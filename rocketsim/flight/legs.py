@@ -19,8 +19,10 @@ from rocketsim.flight.inputs import NOMINAL, KernelInputs, Perturbation, burn_en
 from rocketsim.flight.phases import Segment, descent_inputs, rigid_body, under_canopy
 from rocketsim.rocket.configuration import Configuration
 
+#: Guide length that stands for "no rail" on the pad: the pad holds the rocket, m.
+PAD_LUG_M = 0.01
 #: Longest a single phase may last before the flight is declared failed, s.
-MAX_PHASE_S = 3600.0
+MAX_PHASE_S = 6 * 3600.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,6 +102,11 @@ def ascend(
     segments: list[Segment] = []
     events: list[Event] = []
     t, y = t0, y0
+    if rail_length <= 0 and y[2] <= 0.0 and not np.any(y[7:10]):
+        # Resting on the pad without a rail: the pad still holds the rocket until the
+        # thrust beats its weight, modelled as a launch lug of PAD_LUG_M.
+        rail_length = PAD_LUG_M
+        inputs = inputs.with_params(ON_RAIL=1.0, RAIL_LEN=PAD_LUG_M)
     if rail_length > 0:
         t_end = max(burn_end_time(config), t0) + 2.0
         if until is not None:
@@ -117,7 +124,7 @@ def ascend(
         events.append(_event(EventKind.RAIL_EXIT, rail))
         t, y = rail.t_end, rail.y_end
     free = inputs.with_params(ON_RAIL=0.0)
-    if rail_length <= 0 and y[9] <= 0.0 and until is None:
+    if rail_length <= 0 and y[9] < 0.0 and until is None:
         # Already coming down (a stage separated after its apogee): apogee is now.
         start = Segment("ascent", 6, np.array([t]), y[None, :].copy(), ig.STATUS_EVENT, 0, inputs=free)
         return [start], [_event(EventKind.APOGEE, start)], None
