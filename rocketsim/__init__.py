@@ -11,6 +11,8 @@ The main entry points are importable from the package itself::
     print(rocketsim.flight_summary(result)["apogee"])
 
 They load on first use, so ``import rocketsim`` (and the CLI's start-up) stays light.
+The launch-angle optimiser is ``rocketsim.deliver.deliver`` (the name ``rocketsim.deliver``
+is its subpackage).
 """
 
 from __future__ import annotations
@@ -29,7 +31,6 @@ _EXPORTS: dict[str, str] = {
     "FlightResult": "rocketsim.flight.fly",
     "flight_summary": "rocketsim.flight.summary",
     "Perturbation": "rocketsim.flight.inputs",
-    "deliver": "rocketsim.deliver",
     "run_monte_carlo": "rocketsim.monte.runner",
     "uncertainty_model": "rocketsim.monte.uncertainty",
     "import_rocksim": "rocketsim.mission.importer",
