@@ -157,7 +157,8 @@ def _initial_jacobian(search: _Search, start: _Sample, tol: float, max_iter: int
     component, stepping inward where the outward step would cross the disk's edge. None
     when a flight lands within tolerance (or the flight budget runs out) on the way."""
     assert start.landing is not None
-    jac = np.zeros((2, 2))
+    tilts = np.zeros((2, 2))  # columns: the tilt changes really flown (after clipping)
+    moves = np.zeros((2, 2))  # columns: the landing changes they caused
     for k in range(2):
         if len(search.history) >= max_iter:
             return None
@@ -171,8 +172,13 @@ def _initial_jacobian(search: _Search, start: _Sample, tol: float, max_iter: int
                                   f"{sample.flight.abort}")
         if sample.miss <= tol:
             return None
-        jac[:, k] = (sample.landing - start.landing) / step[k]
-    return jac
+        tilts[:, k] = sample.tilt - start.tilt
+        moves[:, k] = sample.landing - start.landing
+    # J·ΔT = ΔL for the steps actually flown: on the disk's edge a step may have been
+    # clipped, so divide by what was flown, not by what was asked for.
+    if abs(np.linalg.det(tilts)) < 1e-12:
+        return None
+    return moves @ np.linalg.inv(tilts)
 
 
 def deliver(
