@@ -67,7 +67,8 @@ def import_rocksim(
         raise InputError.single("rocketsim import", "", f"give one design, or combined, booster and upper files; got {len(path_list)} files")
     design = parse_rkt(path_list[0])
     motors = [(upper_motor, upper_motor_position)] * (len(design.stages) - 1) + [(motor, motor_position)]
-    return _result(design.name, design.source, list(design.stages), design, motors, list(design.warnings))
+    altitudes = [design.deploy_altitudes] * len(design.stages)
+    return _result(design.name, design.source, list(design.stages), altitudes, motors, list(design.warnings))
 
 
 def _three_files(
@@ -91,10 +92,11 @@ def _three_files(
     )
     upper_stage = replace(top.stages[0], name="upper")
     booster_stage = _shifted(replace(boost.stages[0], name="booster"), offset)
-    merged = replace(top, deploy_altitudes={**top.deploy_altitudes})
     motors = [(upper_motor, upper_position), (motor, position)]
-    result = _result(whole.name, f"{whole.source}, {boost.source}, {top.source}", [upper_stage, booster_stage], merged, motors, warnings)
-    return result
+    # Serial numbers are per file: each stage's main finds its deploy altitude in its own design.
+    altitudes = [top.deploy_altitudes, boost.deploy_altitudes]
+    source = f"{whole.source}, {boost.source}, {top.source}"
+    return _result(whole.name, source, [upper_stage, booster_stage], altitudes, motors, warnings)
 
 
 def _shifted(stage: StageDesign, offset: float) -> StageDesign:
@@ -109,12 +111,13 @@ def _shifted(stage: StageDesign, offset: float) -> StageDesign:
 
 
 def _result(
-    name: str, source: str, stages: list[StageDesign], design: RocksimDesign,
+    name: str, source: str, stages: list[StageDesign], deploy_altitudes: list[dict[int, float]],
     motors: list[tuple[str | None, float | None]], warnings: list[str],
 ) -> ImportResult:
+    """``deploy_altitudes[i]``: stage i's design's recovery-part serial → DeployAltitude (m)."""
     plans: list[StagePlan] = []
-    for stage, (motor, position) in zip(stages, motors):
-        parts, main_altitude = _recovery(stage, design, warnings, staged=len(stages) > 1)
+    for stage, altitudes, (motor, position) in zip(stages, deploy_altitudes, motors):
+        parts, main_altitude = _recovery(stage, altitudes, warnings, staged=len(stages) > 1)
         motor_entry, comment = _motor(stage, motor, position, warnings)
         plans.append(StagePlan(stage.name, parts, motor_entry, comment, main_altitude, stage.overrides))
     if len(stages) > 2:
@@ -132,9 +135,10 @@ def _result(
 
 
 def _recovery(
-    stage: StageDesign, design: RocksimDesign, warnings: list[str], staged: bool
+    stage: StageDesign, deploy_altitudes: dict[int, float], warnings: list[str], staged: bool
 ) -> tuple[tuple[ImportedPart, ...], float | None]:
-    """Give the stage's parachutes their roles (manual §1.1.1) and find main_altitude."""
+    """Give the stage's parachutes their roles (manual §1.1.1) and find main_altitude in
+    ``deploy_altitudes`` (the stage's own design's, by part serial number)."""
     parts = list(stage.parts)
     chutes = sorted((i for i, p in enumerate(parts) if isinstance(p.part, Parachute)), key=lambda i: parts[i].part.position)
     for k, i in enumerate(chutes):
@@ -153,7 +157,7 @@ def _recovery(
     if len(chutes) < 2:
         return tuple(parts), (0.0 if staged else None)
     main = parts[chutes[-1]]
-    altitude = design.deploy_altitudes.get(main.serial) if main.serial is not None else None
+    altitude = deploy_altitudes.get(main.serial) if main.serial is not None else None
     if altitude is None:
         warnings.append(f"stage {stage.name!r}: Rocksim stores no deploy altitude for the main; main_altitude = "
                         f"{DEFAULT_MAIN_ALTITUDE_M:g} m (edit)")

@@ -159,3 +159,35 @@ def test_imported_staged_mission_loads(reference: Path, tmp_path: Path) -> None:
     mission = load_mission(_write(tmp_path, "mission.toml", result.toml_text))
     assert [s.name for s in mission.stages] == ["upper", "middle", "booster"]
     assert mission.stages[-1].motor is not None
+
+
+def _chute(name: str, xb: float, serial: int) -> str:
+    return (f"<Parachute><Name>{name}</Name><Xb>{xb}</Xb><Dia>600</Dia><DragCoefficient>0.8</DragCoefficient>"
+            f"<CalcMass>20</CalcMass><SerialNo>{serial}</SerialNo></Parachute>")
+
+
+def _with_events(text: str, altitudes: dict[int, float]) -> str:
+    events = "".join(f"<SimulationEvent><PartSerialNo>{s}</PartSerialNo><DeployAltitude>{a}</DeployAltitude></SimulationEvent>"
+                     for s, a in altitudes.items())
+    return text.replace("</RocketDesign>", f"<SimulationEventList>{events}</SimulationEventList></RocketDesign>")
+
+
+@pytest.mark.parametrize(
+    ("booster_serials", "upper_serials"),
+    [((5, 6), (1, 2)),   # distinct serials: the booster's altitude is only in the booster file
+     ((1, 2), (1, 2))],  # overlapping serials: the upper's altitude must not be taken
+)
+def test_three_file_route_each_stage_keeps_its_deploy_altitude(
+    tmp_path: Path, booster_serials: tuple[int, int], upper_serials: tuple[int, int]
+) -> None:
+    upper_chutes = _chute("ud", 20, upper_serials[0]) + _chute("um", 150, upper_serials[1])
+    booster_chutes = _chute("bd", 20, booster_serials[0]) + _chute("bm", 300, booster_serials[1])
+    upper = _write(tmp_path, "upper.rkt", _with_events(_design(NOSE, _tube(200, 50, upper_chutes)), {upper_serials[1]: 400}))
+    booster = _write(tmp_path, "booster.rkt", _with_events(_design(_tube(400, 80, booster_chutes)), {booster_serials[1]: 250}))
+    combined = _write(tmp_path, "combined.rkt", _design(NOSE, _tube(200, 50), _tube(400, 80)))
+    result = import_rocksim([], "K660", 0.6, combined=combined, booster=booster, upper=upper)
+    data = tomllib.loads(result.toml_text)
+    altitudes = [s["recovery"]["main_altitude"] for s in data["stages"]]
+    assert altitudes == [pytest.approx(400.0), pytest.approx(250.0)]
+    assert [s.recovery.main_altitude for s in result.stages] == [pytest.approx(400.0), pytest.approx(250.0)]
+    assert not any("no deploy altitude" in w for w in result.warnings)
