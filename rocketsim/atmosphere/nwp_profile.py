@@ -12,8 +12,9 @@ grid — and calls :func:`build_profile`, which
 4. rotates grid-relative u/v to true east/north at the site (§3.1);
 5. computes altitudes ASL: hybrid height z = a + b·z_s when every field carries (a, b) and
    an orography field is given (§3.2); otherwise hydrostatically, integrating
-   dz = −(R T / g0) d ln p up from the surface pressure at the model surface z_s (the
-   orography if given, else the pad altitude) and placing rho levels by ln p (§3.3);
+   dH = −(R T / g0) d ln p in geopotential height H up from the surface pressure at the
+   model surface z_s (the orography if given, else the pad altitude) and placing rho
+   levels by ln p (§3.3), then converting H to geometric altitude (:mod:`.isa`, §4.5);
 6. builds rows at the theta-level heights: T (STASH 16004, or θ·(p/p0)^κ from θ), p,
    ρ = p/(R_d T), u and v interpolated linearly in z from the rho levels, w = 0; cut at
    the pad (a row at the pad altitude, nothing below it), from the ground up.
@@ -32,6 +33,7 @@ from typing import Sequence
 import cftime
 import numpy as np
 
+from rocketsim.atmosphere.isa import G0, geometric_altitude, geopotential_altitude
 from rocketsim.atmosphere.rotated_pole import eqtoll, is_unrotated, rotate_winds_to_true
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.errors import InputError
@@ -43,7 +45,6 @@ R_DRY = 287.05  #: J kg⁻¹ K⁻¹, the UM's dry-air gas constant (FORMATS §3.
 CP_DRY = 1005.0  #: J kg⁻¹ K⁻¹, the UM's cp
 KAPPA = R_DRY / CP_DRY  #: Exner exponent R/cp
 P0 = 1.0e5  #: Pa, reference pressure of θ
-G0 = 9.80665  #: m s⁻², standard gravity
 TIME_TOLERANCE_S = 1.0  #: s; a launch time this close to a validity time counts as equal
 _PRESSURE_ROLES = frozenset({"p_rho", "p_theta", "p_surface"})
 _UNITS = "seconds since 1970-01-01 00:00:00"
@@ -202,15 +203,16 @@ def _hybrid_z(col: _Column, z_surface: float) -> np.ndarray | None:
     return np.asarray(s.level_height_m, dtype=float) + np.asarray(s.sigma, dtype=float) * z_surface
 
 
-def _hydrostatic_theta_z(p: np.ndarray, temp: np.ndarray, p_s: float, z_s: float, src: str) -> np.ndarray:
-    """Theta-level heights from the hypsometric equation, up from (p_s at z_s): the layer
-    below level 1 uses T_1, each layer above the mean of its two temperatures."""
+def _hydrostatic_theta_h(p: np.ndarray, temp: np.ndarray, p_s: float, h_s: float, src: str) -> np.ndarray:
+    """Theta-level geopotential heights (m') from the hypsometric equation, up from (p_s at
+    geopotential h_s): the layer below level 1 uses T_1, each layer above the mean of its two
+    temperatures."""
     p_all = np.concatenate([[p_s], p])
     if np.any(p_all <= 0) or np.any(np.diff(p_all) >= 0):
         raise InputError.single(src, "p_theta", "pressure must fall with height, from the surface "
                                                 "pressure up through the theta levels")
     t_layer = np.concatenate([[temp[0]], 0.5 * (temp[1:] + temp[:-1])])
-    return z_s + np.cumsum(R_DRY * t_layer / G0 * np.log(p_all[:-1] / p_all[1:]))
+    return h_s + np.cumsum(R_DRY * t_layer / G0 * np.log(p_all[:-1] / p_all[1:]))
 
 
 def _need(cols: dict[str, _Column], role: str, why: str, label: str) -> _Column:
@@ -231,16 +233,18 @@ def _heights(cols: dict[str, _Column], temp: np.ndarray, p_theta: np.ndarray, si
     else:
         z_s = float(site.altitude)
     p_s = float(_need(cols, "p_surface", "needed for hydrostatic heights", label).values[0])
-    z_theta = _hydrostatic_theta_z(p_theta, temp, p_s, z_s, cols["p_theta"].snapshot.source)
+    h_s = float(geopotential_altitude(z_s))
+    h_theta = _hydrostatic_theta_h(p_theta, temp, p_s, h_s, cols["p_theta"].snapshot.source)
     p_rho = _need(cols, "p_rho", "needed to place the wind levels", label)
     if p_rho.values.size != cols["u"].values.size or p_rho.values.size != cols["v"].values.size:
         raise InputError.single(p_rho.snapshot.source, "p_rho", f"{p_rho.values.size} rho levels but u has "
                                 f"{cols['u'].values.size} and v {cols['v'].values.size}")
     if np.any(p_rho.values <= 0):
         raise InputError.single(p_rho.snapshot.source, "p_rho", "pressure must be positive (Pa)")
-    z_rho = _interp_extrap(-np.log(p_rho.values), -np.log(np.concatenate([[p_s], p_theta])),
-                           np.concatenate([[z_s], z_theta]))
-    return z_theta, z_rho, z_rho
+    h_rho = _interp_extrap(-np.log(p_rho.values), -np.log(np.concatenate([[p_s], p_theta])),
+                           np.concatenate([[h_s], h_theta]))
+    z_rho = geometric_altitude(h_rho)
+    return geometric_altitude(h_theta), z_rho, z_rho
 
 
 def _thermo(cols: dict[str, _Column], label: str) -> tuple[np.ndarray, np.ndarray]:

@@ -1,6 +1,8 @@
 """xconv-layout Met Office NetCDF (manual §2.1) → atmosphere table, on files written here
 with analytic fields (isothermal, so the hydrostatic heights are exact; linear in x, y and
-time, so bilinear and time interpolation are exact)."""
+time, so bilinear and time interpolation are exact). The isothermal pressures fix
+geopotential heights H_THETA/H_RHO above the model surface; the expected geometric
+altitudes come from z = r0·H/(r0 − H) (FORMATS §4.5), computed here."""
 
 from __future__ import annotations
 
@@ -17,6 +19,7 @@ from rocketsim.formats.metoffice import read_metoffice
 from rocketsim.mission.model import Site
 
 R, G0, T_ISO = 287.05, 9.80665, 280.0
+R0 = 6_356_766.0  # m, USSA-1976 Earth radius for geopotential height
 POLE = (37.5, 177.5)
 X = np.arange(358.0, 361.01, 0.5)  # rotated longitudes
 Y = np.arange(-2.0, 2.01, 0.5)  # rotated latitudes
@@ -108,16 +111,26 @@ def _write_set(tmp: Path, pole: bool = True, sigma: bool = False) -> dict[str, P
     return files
 
 
+def _geometric(z_surface: float, h: np.ndarray) -> np.ndarray:
+    """Geometric altitude ASL of geopotential heights ``h`` above a surface at ``z_surface``."""
+    total = R0 * z_surface / (R0 + z_surface) + np.asarray(h, dtype=float)
+    return R0 * total / (R0 - total)
+
+
 def _site(altitude: float = PAD) -> Site:
     lat, lon = lltoeq(*SITE_ROT, *POLE)
     return Site(float(lat), float(lon), altitude)
 
 
-def _expected_winds(k_time: float, h_theta: np.ndarray, h_rho: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Grid winds by hand at the site: linear in x, y, time; u linear in height between rho
-    levels, held above the top one; then rotated with c1, c2 at the site."""
+def _expected_winds(
+    k_time: float, h_theta: np.ndarray, h_rho: np.ndarray, z_surface: float = PAD
+) -> tuple[np.ndarray, np.ndarray]:
+    """Grid winds by hand at the site: linear in x, y, time; u linear in geometric height
+    between rho levels, held above the top one; then rotated with c1, c2 at the site."""
     dx, y = SITE_ROT[1] - 359.0, SITE_ROT[0]
-    u_grid = 5.0 + 2.0 * dx + 2.0 * k_time + 0.01 * np.interp(h_theta, h_rho, h_rho)
+    u_rho = 0.01 * h_rho
+    u_grid = 5.0 + 2.0 * dx + 2.0 * k_time + np.interp(_geometric(z_surface, h_theta), _geometric(z_surface, h_rho),
+                                                       u_rho)
     v_grid = np.full(h_theta.shape, -2.0 + y - k_time)
     c1, c2 = wind_rotation_coefficients(*SITE_ROT, *POLE)
     return c1 * u_grid - c2 * v_grid, c1 * v_grid + c2 * u_grid
@@ -126,7 +139,7 @@ def _expected_winds(k_time: float, h_theta: np.ndarray, h_rho: np.ndarray) -> tu
 def test_halfway_in_time_hydrostatic(tmp_path: Path) -> None:
     table = read_metoffice(_write_set(tmp_path), datetime(2004, 6, 8, 3, 0), _site())
     # no orography: model surface = pad (120 m); isothermal hypsometric heights are exact
-    np.testing.assert_allclose(table.altitude_m, PAD + H_THETA, atol=1e-3)
+    np.testing.assert_allclose(table.altitude_m, _geometric(PAD, H_THETA), atol=1e-3)
     np.testing.assert_allclose(table.temperature_K, T_ISO, atol=1e-4)
     ps = np.sqrt(PS[0] * PS[1])  # ln p linear in time
     p = ps * np.exp(-G0 * H_THETA / (R * T_ISO))
@@ -147,8 +160,8 @@ def test_exact_valid_time_and_pad_row(tmp_path: Path) -> None:
     orog = _write(tmp_path / "orog.nc", "orography", np.zeros((1, 1, Y.size, X.size)), "surface", np.zeros(1))
     table = read_metoffice({**files, "orography": orog}, datetime(2004, 6, 8, 6, 0), _site(300.0))
     assert table.altitude_m[0] == pytest.approx(300.0)
-    np.testing.assert_allclose(table.altitude_m[1:], H_THETA[1:], atol=1e-3)
-    p300 = PS[1] * np.exp(-G0 * 300.0 / (R * T_ISO))
+    np.testing.assert_allclose(table.altitude_m[1:], _geometric(0.0, H_THETA[1:]), atol=1e-3)
+    p300 = PS[1] * np.exp(-G0 * (R0 * 300.0 / (R0 + 300.0)) / (R * T_ISO))
     assert table.density_kgm3[0] == pytest.approx(p300 / (R * T_ISO), rel=1e-6)
 
 
@@ -168,7 +181,7 @@ def test_hybrid_heights_with_orography(tmp_path: Path) -> None:
 def test_pole_from_argument(tmp_path: Path) -> None:
     files = _write_set(tmp_path, pole=False)
     table = read_metoffice(files, datetime(2004, 6, 8, 3, 0), _site(), pole=POLE)
-    np.testing.assert_allclose(table.altitude_m, PAD + H_THETA, atol=1e-3)
+    np.testing.assert_allclose(table.altitude_m, _geometric(PAD, H_THETA), atol=1e-3)
     with pytest.raises(InputError, match="outside the grid"):  # read as unrotated
         read_metoffice(files, datetime(2004, 6, 8, 3, 0), _site())
 
@@ -206,7 +219,7 @@ def test_registered_in_build_atmosphere(tmp_path: Path) -> None:
     spec = AtmosphereSpec(source="metoffice", files=files, time=datetime(2004, 6, 8, 3, 0))
     table = build_atmosphere(spec, _site())
     assert table.altitude_m[0] == pytest.approx(PAD)  # build.py continues down to the pad
-    for z in PAD + H_THETA:
+    for z in _geometric(PAD, H_THETA):
         assert np.any(np.isclose(table.altitude_m, z, atol=1e-3))
     assert table.altitude_m[-1] > 80_000.0  # ISA continuation above the model top
     with pytest.raises(InputError, match="atmosphere.files"):
