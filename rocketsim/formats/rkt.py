@@ -180,6 +180,8 @@ def _xml_root(data: bytes, source: str) -> ET.Element:
     except ET.ParseError as exc:
         line, column = getattr(exc, "position", (0, 0))
         raise InputError.single(source, f"line {line}, column {column}", f"broken XML ({exc})") from None
+    except (LookupError, ValueError) as exc:  # an unknown declared encoding; bytes expat cannot take
+        raise InputError.single(source, "", f"broken XML ({exc})") from None
     if root.tag != "RockSimDocument":
         raise InputError.single(source, root.tag, "not a Rocksim design (the root element is not <RockSimDocument>)")
     return root

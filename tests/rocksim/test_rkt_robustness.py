@@ -49,6 +49,7 @@ def _tube(length: float, mass: float, extra: str = "") -> str:
         (_design(NOSE.replace("<Len>300</Len>", "<Len>-3</Len>")), "RocketDesign/Stage3Parts/NoseCone[1]/Len", "must be >= 0"),
         (_design(NOSE, _tube(200, 10).replace("<ID>98</ID>", "<ID>120</ID>")), "RocketDesign/Stage3Parts/BodyTube[1]/ID", "must be < OD"),
         (_design(), "RocketDesign/Stage3Parts", "empty"),
+        ('<?xml version="1.0" encoding="bogus"?>' + _design(NOSE), "", "unknown encoding"),
     ],
 )
 def test_bad_files_give_one_clean_error(tmp_path: Path, text: str, where: str, message: str) -> None:
