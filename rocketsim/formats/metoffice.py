@@ -100,7 +100,8 @@ def _coord(ds: netCDF4.Dataset, dim: str) -> netCDF4.Variable | None:
 
 
 def _classify(ds: netCDF4.Dataset, var: netCDF4.Variable, name: str, role: str) -> dict[str, str]:
-    """Map 't', 'z', 'y', 'x' to the variable's dimension names (by name and attributes)."""
+    """Map 't', 'z', 'y', 'x' to the variable's dimension names (by name and attributes).
+    x and y are required; time too, except for the time-invariant orography (FORMATS trap 7)."""
     kinds: dict[str, str] = {}
     for dim in var.dimensions:
         c = _coord(ds, dim)
@@ -119,7 +120,8 @@ def _classify(ds: netCDF4.Dataset, var: netCDF4.Variable, name: str, role: str) 
         if kind in kinds:
             raise InputError.single(name, role, f"cannot tell dimensions {kinds[kind]} and {dim} apart")
         kinds[kind] = dim
-    for kind, label in (("x", "x/longitude"), ("y", "y/latitude"), ("t", "time")):
+    required = (("x", "x/longitude"), ("y", "y/latitude")) + ((("t", "time"),) if role != "orography" else ())
+    for kind, label in required:
         if kind not in kinds or _coord(ds, kinds[kind]) is None:
             raise InputError.single(name, role, f"variable {var.name} has no {label} coordinate "
                                                 f"(dimensions {', '.join(var.dimensions)})")
@@ -193,13 +195,15 @@ def _snapshots(ds: netCDF4.Dataset, role: str, name: str, pole: tuple[float, flo
     order = [kinds[k] for k in ("t", "z", "y", "x") if k in kinds]
     data = np.ma.filled(np.ma.asarray(var[:], dtype=float), np.nan)
     data = np.transpose(data, [var.dimensions.index(d) for d in order])
+    if "t" not in kinds:  # time-invariant orography: one snapshot without a time
+        data = data[np.newaxis]
     if "z" not in kinds:
         data = data[:, np.newaxis]
     data = np.where(np.abs(data) >= 1e29, np.nan, data)
     grid = HorizontalGrid(np.asarray(ds.variables[kinds["x"]][:], dtype=float),
                           np.asarray(ds.variables[kinds["y"]][:], dtype=float), *_pole(ds, var, pole))
     a, b = _hybrid_terms(ds, kinds.get("z"), data.shape[1])
-    times = _times(ds, kinds["t"], name, role)
+    times: list[cftime.datetime | None] = [None] if "t" not in kinds else list(_times(ds, kinds["t"], name, role))
     if len(times) != data.shape[0]:
         raise InputError.single(name, role, f"{len(times)} times but {data.shape[0]} time steps of data")
     return [FieldSnapshot(role, name, None if role == "orography" else t, data[k], grid, a, b)

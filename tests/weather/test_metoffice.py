@@ -228,3 +228,42 @@ def test_registered_in_build_atmosphere(tmp_path: Path) -> None:
         build_atmosphere(AtmosphereSpec(source="metoffice", files=files), _site())
     with pytest.raises(InputError, match="atmosphere.files"):
         build_atmosphere(AtmosphereSpec(source="pp", files=files, time=spec.time), _site())
+
+
+def test_orography_without_time_dimension(tmp_path: Path) -> None:
+    # FORMATS trap 7: xconv's orography may come without a time stamp at all (dims y, x only)
+    files = _write_set(tmp_path, sigma=True)
+    path = tmp_path / "orog_notime.nc"
+    with netCDF4.Dataset(path, "w") as ds:
+        ds.createDimension("longitude", X.size)
+        ds.createDimension("latitude", Y.size)
+        for name, values in (("longitude", X), ("latitude", Y)):
+            c = ds.createVariable(name, "f4", (name,))
+            c.units = "degrees"
+            c[:] = values
+        rp = ds.createVariable("rotated_pole", "c")
+        rp.grid_mapping_name = "rotated_latitude_longitude"
+        rp.grid_north_pole_latitude, rp.grid_north_pole_longitude = POLE
+        var = ds.createVariable("orography", "f4", ("latitude", "longitude"))
+        var.stash_model, var.stash_section, var.stash_item = 1, 0, 33
+        var.grid_mapping = "rotated_pole"
+        var[:] = np.full((Y.size, X.size), 200.0)
+    table = read_metoffice({**files, "orography": path}, datetime(2004, 6, 8, 0, 0), _site(0.0))
+    np.testing.assert_allclose(table.altitude_m, H_THETA + np.array([0.99, 0.9, 0.5]) * 200.0, atol=1e-3)
+
+
+def test_time_still_required_for_timed_roles(tmp_path: Path) -> None:
+    files = _write_set(tmp_path)
+    path = tmp_path / "u_notime.nc"
+    with netCDF4.Dataset(path, "w") as ds:
+        ds.createDimension("longitude", X.size)
+        ds.createDimension("latitude", Y.size)
+        for name, values in (("longitude", X), ("latitude", Y)):
+            c = ds.createVariable(name, "f4", (name,))
+            c.units = "degrees"
+            c[:] = values
+        var = ds.createVariable("u", "f4", ("latitude", "longitude"))
+        var.stash_model, var.stash_section, var.stash_item = 1, 0, 2
+        var[:] = np.zeros((Y.size, X.size))
+    with pytest.raises(InputError, match="no time coordinate"):
+        read_metoffice({**files, "u": path}, datetime(2004, 6, 8, 0, 0), _site(), pole=POLE)
