@@ -133,7 +133,12 @@ def read_era5(
     except OSError as exc:
         raise InputError.single(source, "", f"cannot open ERA5 NetCDF: {exc}") from exc
     with ds:
-        return _read(ds, time, site, horizontal == "nearest", source)
+        try:
+            return _read(ds, time, site, horizontal == "nearest", source)
+        except (ValueError, TypeError, AttributeError, RuntimeError, LookupError, OverflowError) as exc:
+            # undecodable contents: missing or malformed attributes (time units, calendar, level
+            # units), unreadable data; netCDF4 and cftime raise these rather than a file error
+            raise InputError.single(source, "", f"cannot read the ERA5 data: {exc}") from None
 
 
 def _read(ds: netCDF4.Dataset, time: datetime, site: Site, nearest: bool, source: str) -> AtmosphereTable:

@@ -112,3 +112,28 @@ def test_not_a_netcdf_file(tmp_path: Path) -> None:
     bad.write_text("hello")
     with pytest.raises(InputError, match="cannot open"):
         read_era5(bad, datetime(2020, 1, 1), Site(0.0, 0.0))
+
+
+def _damaged(reference: Path, tmp_path: Path, damage) -> Path:
+    path = tmp_path / "damaged.nc"
+    path.write_bytes(_path(reference, OLD).read_bytes())
+    with netCDF4.Dataset(path, "a") as ds:
+        damage(ds)
+    return path
+
+
+@pytest.mark.parametrize(
+    "damage",
+    [
+        lambda ds: ds["time"].delncattr("units"),  # AttributeError inside netCDF4
+        lambda ds: ds["time"].setncattr("units", "parsecs"),  # ValueError from date2num
+        lambda ds: ds["time"].setncattr("calendar", "martian"),  # ValueError: unknown calendar
+        lambda ds: ds["level"].setncattr("units", np.array([1, 2])),  # TypeError: unhashable
+    ],
+    ids=["time-no-units", "time-bad-units", "bad-calendar", "level-units-array"],
+)
+def test_damaged_file_is_an_input_error(reference: Path, tmp_path: Path, damage) -> None:
+    path = _damaged(reference, tmp_path, damage)
+    with pytest.raises(InputError) as info:
+        read_era5(path, datetime(2020, 2, 22, 12), Site(46.4, 7.0))
+    assert info.value.problems[0].source == str(path)
