@@ -181,7 +181,7 @@ def run_monte_carlo_cluster(
     path = Path(runs_csv)
     legs = leg_names(prepared)
     columns = columns_for(legs)
-    done, failed = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0)
+    done, failed, end = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0, 0)
     resumed = int(done.sum())
     nominal = fly(prepared, ballistic_failure=ballistic_failure)
     todo = np.flatnonzero(~done)
@@ -196,7 +196,7 @@ def run_monte_carlo_cluster(
         job_ref = client.submit(_job, job, key=f"rocketsim-monte-job-{uuid.uuid4().hex[:12]}", pure=False, retries=RETRIES)
         pending = distributed.as_completed()
         window = _Window(client, job_ref, todo, size, limit, pending)
-        with open_for_append(path, columns, appending=resume and resumed > 0) as handle:
+        with open_for_append(path, columns, appending=resume and resumed > 0, end=end) as handle:
             writer = OrderedWriter(handle, range(window.count))
             try:
                 window.fill(0)

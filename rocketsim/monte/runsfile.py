@@ -4,9 +4,14 @@ Shared by the local runner (:mod:`rocketsim.monte.runner`) and the Dask one
 (:mod:`rocketsim.monte.cluster`), so both write the same bytes.
 
 * Rows are CSV lines written with :func:`csv_line`; a row counts as complete only when its
-  line (or lines: a quoted reason may hold a newline) ends in a newline, has the header's
+  bytes are exactly what :func:`csv_line` writes for its fields (so it ends in a newline
+  and no quote is left open: a quoted reason may hold a newline), it has the header's
   field count, an integer index in 0…n−1 not seen before, and the run's seed. Anything
   else (a line cut short by a hard kill) is ignored and that run is flown again.
+* On resume the file is first cut back to the end of its last complete row
+  (:attr:`RunsScan.end`) and only then appended to. Appending after a cut line instead
+  would glue the cut onto the next row, or turn ``…,1234.5`` (cut from ``1234.5678``)
+  into a "complete" row whose first copy wins over the re-flown one.
 * Nothing here holds every row: :func:`scan_runs` keeps a boolean mask of the finished
   indices, :func:`rewrite_in_order` keeps two integer offsets per run and copies the
   rows' bytes into index order (one seek per row), so ``--resume`` works at any ``-n``.
@@ -19,7 +24,7 @@ import io
 import os
 from collections.abc import Iterator, Sequence
 from pathlib import Path
-from typing import IO
+from typing import IO, NamedTuple
 
 import numpy as np
 
@@ -35,14 +40,15 @@ def csv_line(fields: Sequence[str]) -> str:
 
 
 def _file_rows(handle: IO[bytes]) -> Iterator[tuple[list[str], int, int, bool]]:
-    """Every CSV record of a binary file: (fields, start byte, end byte, ends in newline)."""
+    """Every CSV record of a binary file: (fields, start byte, end byte, written whole),
+    where "written whole" means its bytes are exactly :func:`csv_line` of its fields."""
     pos = [0]
-    newline = [True]
+    raw_lines: list[bytes] = []
 
     def lines() -> Iterator[str]:
         for raw in handle:
             pos[0] += len(raw)
-            newline[0] = raw.endswith(b"\n")
+            raw_lines.append(raw)
             yield raw.decode("utf-8", errors="replace")
 
     reader = csv.reader(lines())
@@ -54,7 +60,9 @@ def _file_rows(handle: IO[bytes]) -> Iterator[tuple[list[str], int, int, bool]]:
             return
         except csv.Error:  # a quote left open by a cut line: nothing after it is usable
             return
-        yield fields, start, pos[0], newline[0]
+        raw = b"".join(raw_lines)
+        raw_lines.clear()
+        yield fields, start, pos[0], raw == csv_line(fields).encode("utf-8")
 
 
 def complete_rows(path: str | os.PathLike[str], columns: Sequence[str], seed: int | None,
@@ -63,22 +71,25 @@ def complete_rows(path: str | os.PathLike[str], columns: Sequence[str], seed: in
 
     A missing or empty file yields nothing; another header, or a row with another seed
     than ``seed`` (or than the first row's when ``seed`` is None), is an
-    :class:`InputError`. Duplicates after the first occurrence are skipped.
+    :class:`InputError`. Duplicates after the first occurrence are skipped. The
+    generator's return value (``StopIteration.value``) is the byte offset just after the
+    last complete row (after the header when there is none; 0 for a missing file).
     """
     try:
         handle = open(path, "rb")
     except FileNotFoundError:
-        return
+        return 0
     i_seed = list(columns).index("seed")
     seen = np.zeros(n, dtype=bool)
     with handle:
         rows = _file_rows(handle)
         header = next(rows, None)
         if header is None:
-            return
+            return 0
         if tuple(header[0]) != tuple(columns):
             raise InputError.single(str(path), "", "was written for another mission layout (its columns differ); "
                                     "remove it or run without --resume")
+        last_end = header[2]
         for fields, start, end, complete in rows:
             if not complete or len(fields) != len(columns):
                 continue
@@ -93,7 +104,9 @@ def complete_rows(path: str | os.PathLike[str], columns: Sequence[str], seed: in
                                         "resume with the same --seed or run without --resume")
             if 0 <= index < n and not seen[index]:
                 seen[index] = True
+                last_end = end
                 yield index, fields, start, end
+    return last_end
 
 
 def read_runs(path: Path, columns: Sequence[str], seed: int | None, n: int) -> tuple[int | None, dict[int, list[str]]]:
@@ -115,32 +128,51 @@ def file_seed(path: Path, columns: Sequence[str], n: int) -> int | None:
     return None
 
 
-def scan_runs(path: Path, columns: Sequence[str], seed: int | None, n: int) -> tuple[np.ndarray, int]:
-    """Which runs an existing runs.csv already holds (a boolean mask of n) and how many failed."""
+class RunsScan(NamedTuple):
+    """What an existing runs.csv holds: a boolean mask of the finished runs (of n), how
+    many of them failed, and the byte offset just after its last complete row."""
+
+    done: np.ndarray
+    failed: int
+    end: int
+
+
+def scan_runs(path: Path, columns: Sequence[str], seed: int | None, n: int) -> RunsScan:
+    """Which runs an existing runs.csv already holds, without keeping the rows."""
     done = np.zeros(n, dtype=bool)
     failed = 0
     i_status = list(columns).index("status")
-    for index, fields, _, _ in complete_rows(path, columns, seed, n):
+    rows = complete_rows(path, columns, seed, n)
+    while True:
+        try:
+            index, fields, _, _ = next(rows)
+        except StopIteration as stop:
+            return RunsScan(done, failed, int(stop.value))
         done[index] = True
         failed += fields[i_status] != "ok"
-    return done, failed
 
 
-def open_for_append(path: Path, columns: Sequence[str], appending: bool) -> IO[str]:
-    """Open runs.csv to add rows: a fresh file with its header, or the old one for resume
-    (a newline first if a hard kill left its last line unterminated)."""
+def _last_complete_end(path: Path, columns: Sequence[str]) -> int:
+    """The byte offset just after the last row written whole with the header's field count."""
+    end = 0
+    with open(path, "rb") as handle:
+        for fields, _, stop, whole in _file_rows(handle):
+            if whole and (end == 0 or len(fields) == len(columns)):
+                end = stop
+    return end
+
+
+def open_for_append(path: Path, columns: Sequence[str], appending: bool, end: int | None = None) -> IO[str]:
+    """Open runs.csv to add rows: a fresh file with its header, or (``appending``) the old
+    one for resume, first cut back to ``end`` bytes (:attr:`RunsScan.end`; scanned here
+    when not given) so that nothing a hard kill left half-written stays in the file."""
     path.parent.mkdir(parents=True, exist_ok=True)
     if appending:
-        with open(path, "rb") as f:
-            f.seek(0, os.SEEK_END)
-            size = f.tell()
-            if size:
-                f.seek(size - 1)
-            cut = size > 0 and f.read(1) != b"\n"
-        handle = open(path, "a", newline="", encoding="utf-8")
-        if cut:
-            handle.write("\n")
-        return handle
+        if end is None:
+            end = _last_complete_end(path, columns)
+        with open(path, "r+b") as f:
+            f.truncate(end)
+        return open(path, "a", newline="", encoding="utf-8")
     handle = open(path, "w", newline="", encoding="utf-8")
     handle.write(csv_line(columns))
     return handle

@@ -166,3 +166,15 @@ def test_exceedance_agrees_with_a_direct_count(prepared, model, cluster, tmp_pat
     outside_box = sum(not (0 < x < 300 and -150 < y < 150) for x, y in landed)
     e = monte_summary(runs, "m", area=SafeArea.from_csv(box))["exceedance"]
     assert e["n_outside"] == outside_box and e["area"]["kind"] == "polygon"
+
+
+def test_cluster_resume_after_a_row_cut_inside_its_last_number(prepared, model, cluster, tmp_path):
+    full = tmp_path / "full.csv"
+    run_monte_carlo(prepared, model, n=8, seed=23, runs_csv=full, jobs=1)
+    text = full.read_text()
+    part = tmp_path / "part.csv"
+    part.write_text(text[:-4])  # a hard kill inside run 7's last number
+    resumed = run_monte_carlo_cluster(prepared, model, n=8, seed=23, runs_csv=part, resume=True,
+                                      scheduler=cluster.scheduler_address, chunk_size=3)
+    assert resumed.resumed == 7
+    assert part.read_text() == text

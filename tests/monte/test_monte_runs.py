@@ -114,3 +114,14 @@ def test_aborted_flights_are_failed_rows_and_the_summary_still_writes(repo, tmp_
     assert "never leaves" in summary["failures"][0]["reason"]
     assert summary["ellipses"] == [] and summary["landing"]["mean_x_m"] is None
     json.dumps(summary, allow_nan=False)
+
+
+def test_resume_after_a_row_cut_inside_its_last_number(prepared, model, tmp_path):
+    full = tmp_path / "full.csv"
+    run_monte_carlo(prepared, model, n=6, seed=12, runs_csv=full, jobs=1)
+    text = full.read_text()
+    part = tmp_path / "part.csv"
+    part.write_text(text[:-4])  # a hard kill inside run 5's last number: '…,1234.5' with no newline
+    resumed = run_monte_carlo(prepared, model, n=6, seed=12, runs_csv=part, jobs=1, resume=True)
+    assert resumed.resumed == 5
+    assert part.read_text() == text
