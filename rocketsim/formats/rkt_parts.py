@@ -312,7 +312,7 @@ class StageWalker:
         mass, cg = self._mass_cg(elem, where, length)
         diameter = self._positive(elem, "Dia", where)
         spill = self.r.num(elem, "SpillHoleDia", where, 0.0)
-        count = max(self.r.flag(elem, "ChuteCount", where, 1), 1)
+        count = self._count(elem, "ChuteCount", where)
         cd = self._positive(elem, "DragCoefficient", where)
         area = count * math.pi / 4.0 * (diameter**2 - spill**2)
         if area <= 0.0:
@@ -321,13 +321,22 @@ class StageWalker:
         chute = Parachute(cd_s=cd * area, mass=0.0, position=front + cg, role="drogue", cd=cd, area=area, name=self._name(elem))
         self._emit(elem, chute, mass, front + cg, front + cg)
 
+    def _count(self, elem: ET.Element, field: str, where: str) -> int:
+        """A recovery part's ``ChuteCount``/``StreamerCount`` (default 1 when absent). A stored
+        count below 1 is read as 1 (the part is in the design, so there is a canopy) and
+        reported in the warnings; the only value rkt.py's "never clamped" rule excepts."""
+        count = self.r.flag(elem, field, where, 1)
+        if count < 1:
+            self.r.warnings.append(f"{where} {self._name(elem)!r}: {field} {count} read as 1")
+            return 1
+        return count
+
     def _streamer(self, elem: ET.Element, where: str, front: float, frame: Frame) -> None:
         length = self._positive(elem, "Len", where)
         width = self._positive(elem, "Width", where)
         cd = self._positive(elem, "DragCoefficient", where)
-        count = max(self.r.flag(elem, "StreamerCount", where, 1), 1)
-        packed = self.r.num(elem, "Len", where, 0.0)
-        mass, cg = self._mass_cg(elem, where, packed)
+        count = self._count(elem, "StreamerCount", where)
+        mass, cg = self._mass_cg(elem, where, length)  # a streamer's Len is its length, also the CG frame
         cd_s = cd * length * width * count
         name = self._name(elem)
         self.r.warnings.append(

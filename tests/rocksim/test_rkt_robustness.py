@@ -192,3 +192,22 @@ def test_three_file_route_each_stage_keeps_its_deploy_altitude(
     assert altitudes == [pytest.approx(400.0), pytest.approx(250.0)]
     assert [s.recovery.main_altitude for s in result.stages] == [pytest.approx(400.0), pytest.approx(250.0)]
     assert not any("no deploy altitude" in w for w in result.warnings)
+
+
+@pytest.mark.parametrize("stored", ["0", "-2"])
+@pytest.mark.parametrize(
+    ("element", "field", "one"),
+    [
+        # Dia 600 mm, Cd 0.8: cd_s = 0.8·π/4·0.6² for one canopy
+        ("<Parachute><Name>pc</Name><Xb>20</Xb><Dia>600</Dia><DragCoefficient>0.8</DragCoefficient>"
+         "<CalcMass>20</CalcMass><ChuteCount>{n}</ChuteCount></Parachute>", "ChuteCount", 0.8 * 3.141592653589793 / 4 * 0.36),
+        # Len 1000 mm, Width 50 mm, Cd 0.5: cd_s = 0.5·1.0·0.05 for one streamer
+        ("<Streamer><Name>pc</Name><Xb>20</Xb><Len>1000</Len><Width>50</Width><DragCoefficient>0.5</DragCoefficient>"
+         "<CalcMass>20</CalcMass><StreamerCount>{n}</StreamerCount></Streamer>", "StreamerCount", 0.5 * 1.0 * 0.05),
+    ],
+)
+def test_recovery_count_below_one_is_read_as_one_with_a_warning(element: str, field: str, one: float, stored: str) -> None:
+    design = parse_rkt_bytes(_design(NOSE, _tube(200, 50, element.format(n=stored))).encode(), "c.rkt")
+    chute = next(p.part for p in design.stages[0].parts if p.rocksim_name == "pc")
+    assert chute.cd_s == pytest.approx(one)
+    assert any(field in w and "'pc'" in w and f"{field} {stored}" in w for w in design.warnings)
