@@ -73,11 +73,11 @@ def transition_cna_xcp(upstream_d: float, downstream_d: float, length: float, re
     For a cylinder-like transition (d_u = d_d) CNa = 0 and X = L/2 is returned.
     """
     cna = 2.0 * ((downstream_d / reference_d) ** 2 - (upstream_d / reference_d) ** 2)
-    ratio = upstream_d / downstream_d
-    if abs(1.0 - ratio) < 1e-12:
+    if abs(downstream_d - upstream_d) < 1e-12 * max(upstream_d, downstream_d, 1e-300):
         return 0.0, length / 2.0
-    # (1 − r)/(1 − r²) = 1/(1 + r): the same formula without the 0/0 at r = 1.
-    xcp = length / 3.0 * (1.0 + 1.0 / (1.0 + ratio))
+    # With r = d_u/d_d, (1 − r)/(1 − r²) = 1/(1 + r) = d_d/(d_d + d_u): the same formula
+    # without the 0/0 at r = 1 or the division by d_d = 0 (a boattail closing to a point).
+    xcp = length / 3.0 * (1.0 + downstream_d / (downstream_d + upstream_d))
     return cna, xcp
 
 

@@ -34,7 +34,7 @@ def info(
         table.add_row("CP from nose tip (m)", f"{cfg['cp_m']:.3f}", f"{cfg['cp_m']:.3f}")
         table.add_row("static margin (cal)", f"{cfg['static_margin_liftoff_cal']:.2f}", f"{cfg['static_margin_burnout_cal']:.2f}")
         table.add_row("CNα (1/rad)", f"{cfg['cna_per_rad']:.3f}", "")
-        table.add_row(f"Cd at α=0, Re={cfg['cd_reynolds']:.2e}", f"{cfg['cd0']:.3f}", "")
+        table.add_row(f"Cd at α=0, 100 m/s (Re {cfg['cd_reynolds']:.1e})", f"{cfg['cd0']:.3f}", "")
         table.add_row("length / ref. diameter (m)", f"{cfg['length_m']:.3f}", f"{cfg['reference_diameter_m']:.4f}")
         motor = cfg.get("motor")
         if motor:

@@ -11,12 +11,13 @@ indices of ``rocketsim.flight.layout``; they never allocate tables or touch Pyth
 
 * air-relative velocity V = U − W, where W is the air's velocity (DESIGN §4);
 * thrust along the axis; gravity g0·(R/(R+h))² with h above mean sea level;
-* axial drag −Cd(α, Re)·K_D(M)·½ρ|V|²·A·cos α along the axis (Cd from the DATCOM table,
-  compressibility K_D from ``rocketsim.aero.compressibility``; an override Cd is used as
-  given), so it opposes the axial part of the airspeed, not the ground speed [Q fixed].
-  The DATCOM Cd(α) rise (Mandell's α² and α³ terms) is kept as the toolbox has it, so at
-  incidence a part of the normal force's induced drag is counted twice; at the few degrees
-  of a stable flight this is a small fraction of Cd0;
+* drag from the DATCOM table Cd(α, Re) with compressibility K_D(M)
+  (``rocketsim.aero.compressibility``): the zero-α part −Cd0·K_D·½ρ|V|²·A·cos α along the
+  axis (it opposes the axial airspeed, not the ground speed [Q fixed]); the rise
+  Cd(α) − Cd0 (Mandell's crossflow terms, α folded to [0, π/2] so tail-first flight is
+  covered) as drag against the airspeed. An override Cd is used as given, along the axis.
+  The crossflow rise overlaps the normal force's own induced drag, as in the toolbox; it
+  matters only at large α (tumbling, ballistic descent), where crossflow dominates anyway;
 * normal force CNa·K_N(M)·½ρ|V_cp|²·A·sin α_cp at the CP, where V_cp = V + ω × r_cp is
   the air velocity seen at the CP: this carries the aerodynamic damping (PHYSICS §3.5);
 * a pitch-damping moment −½ρ|V|A·Σ CNa_i (x_i − x̄_cp)²·ω⊥, the part of the Barrowman
@@ -41,7 +42,7 @@ import numpy as np
 from numba import njit
 
 from rocketsim.aero.compressibility import drag_compressibility, normal_force_compressibility
-from rocketsim.flight.tables import bilinear, interp_column, segment
+from rocketsim.flight.tables import atmosphere_at, bilinear, interp_column, segment
 from rocketsim.flight.layout import (  # noqa: F401  (re-exported for the kernel's readers)
     P_AREF,
     P_LREF,
@@ -104,16 +105,25 @@ def sutherland_viscosity(temperature: float) -> float:
 
 
 @njit(cache=True)
-def drag_coefficient(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, alpha, reynolds, mach, burning) -> float:
-    """Axial drag coefficient for the current flow (see module docstring)."""
+def drag_coefficients(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, alpha, reynolds, mach, burning):
+    """(Cd at α = 0, Cd at α) for the current flow, multipliers and compressibility applied.
+
+    ``alpha`` is folded to [0, π/2] (a body flying tail first sees the same crossflow as
+    nose first). An override Cd (modes 1, 2) has no α dependence: both values are equal.
+    """
     mode = int(p[P_DRAG_MODE])
     if mode == 1:
-        return p[P_CD_CONST] * p[P_CD_MULT]
+        cd = p[P_CD_CONST] * p[P_CD_MULT]
+        return cd, cd
     if mode == 2:
         table = mach_cd_on if (burning and mach_cd_on.shape[0] > 1) else mach_cd
-        return interp_column(table, mach, 1) * p[P_CD_MULT]
+        cd = interp_column(table, mach, 1) * p[P_CD_MULT]
+        return cd, cd
     log_re = math.log10(max(reynolds, 1.0))
-    return bilinear(drag_alpha, drag_logre, drag_cd, alpha, log_re) * drag_compressibility(mach) * p[P_CD_MULT]
+    k = drag_compressibility(mach) * p[P_CD_MULT]
+    folded = min(alpha, math.pi - alpha)
+    cd0 = bilinear(drag_alpha, drag_logre, drag_cd, 0.0, log_re) * k
+    return cd0, bilinear(drag_alpha, drag_logre, drag_cd, folded, log_re) * k
 
 
 @njit(cache=True, inline="always")
@@ -167,11 +177,7 @@ def evaluate6(t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, mac
 
     # --- atmosphere at the altitude above mean sea level
     altitude = y[2] + p[P_SITE_ALT]
-    wx = interp_column(atmos, altitude, 1)
-    wy = interp_column(atmos, altitude, 2)
-    wz = interp_column(atmos, altitude, 3)
-    rho = interp_column(atmos, altitude, 4)
-    temperature = interp_column(atmos, altitude, 5)
+    wx, wy, wz, rho, temperature = atmosphere_at(atmos, altitude)
     g = gravity(p[P_G0], p[P_R_EARTH], altitude)
 
     on_rail = p[P_ON_RAIL] > 0.5
@@ -201,9 +207,15 @@ def evaluate6(t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, mac
     v_axial = vcx * ax + vcy * ay + vcz * az
     alpha_cp = 0.0 if speed_cp < 1e-12 else math.acos(min(1.0, max(-1.0, v_axial / speed_cp)))
 
-    cd = drag_coefficient(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, alpha, reynolds, mach, burning)
-    axial = thrust - cd * qdyn * p[P_AREF] * cos_alpha
+    cd0, cd = drag_coefficients(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, alpha, reynolds, mach,
+                                burning)
+    # Cd0 acts along the axis against the axial airspeed; the rise of Cd with α (DATCOM's
+    # crossflow terms) is drag, so it acts against the airspeed itself.
+    axial = thrust - cd0 * qdyn * p[P_AREF] * cos_alpha
     fx, fy, fz = axial * ax, axial * ay, axial * az - mass * g
+    if speed > 1e-12 and cd > cd0:
+        rise = (cd - cd0) * qdyn * p[P_AREF] / speed
+        fx, fy, fz = fx - rise * vx, fy - rise * vy, fz - rise * vz
 
     tx = ty = tz = 0.0
     k_n = normal_force_compressibility(mach)
@@ -289,10 +301,7 @@ def evaluate3(t, y, dy, diag, p, canopies, atmos) -> None:
     """3-DOF derivative of a stage under canopy: drag −Cd·S·½ρ|V|V and gravity."""
     mass = p[P_MASS]
     altitude = y[2] + p[P_SITE_ALT]
-    wx = interp_column(atmos, altitude, 1)
-    wy = interp_column(atmos, altitude, 2)
-    wz = interp_column(atmos, altitude, 3)
-    rho = interp_column(atmos, altitude, 4)
+    wx, wy, wz, rho, temperature = atmosphere_at(atmos, altitude)
     u0, u1, u2 = y[3] / mass, y[4] / mass, y[5] / mass
     v0, v1, v2 = u0 - wx, u1 - wy, u2 - wz
     speed = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
@@ -309,5 +318,5 @@ def evaluate3(t, y, dy, diag, p, canopies, atmos) -> None:
     diag[D_FORCE], diag[D_FORCE + 1], diag[D_FORCE + 2] = dy[3], dy[4], dy[5]
     diag[D_MASS] = mass
     diag[D_RHO] = rho
-    diag[D_TEMP] = interp_column(atmos, altitude, 5)
+    diag[D_TEMP] = temperature
     diag[D_WIND], diag[D_WIND + 1], diag[D_WIND + 2] = wx, wy, wz

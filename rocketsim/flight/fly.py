@@ -37,7 +37,7 @@ class FlightResult:
 
     @property
     def abort(self) -> str | None:
-        """The first leg's abort cause, or None."""
+        """The abort cause of the first leg that aborted (``"leg: cause"``), or None."""
         return next((f"{leg.name}: {leg.abort}" for leg in self.legs if leg.abort), None)
 
     @property

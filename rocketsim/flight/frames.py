@@ -10,7 +10,7 @@
   ``(sin b, cos b, 0)``. Declination is the rail's angle from the vertical.
 
 The functions here are plain numpy for the Python layer; the compiled kernel has its own
-``numba`` copies of the two formulas it needs (``rocketsim.flight.kernel``), checked
+``numba`` copy of the rotation it needs (``rocketsim.flight.dynamics``), checked
 against these by the tests.
 """
 

@@ -15,6 +15,7 @@ import numpy as np
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.flight import integrator as ig
 from rocketsim.flight.events import Event, EventKind
+from rocketsim.flight.layout import P_T_IGNITION
 from rocketsim.flight.inputs import NOMINAL, KernelInputs, Perturbation, burn_end_time, kernel_inputs
 from rocketsim.flight.phases import Segment, descent_inputs, rigid_body, under_canopy
 from rocketsim.rocket.configuration import Configuration
@@ -51,12 +52,16 @@ class Leg:
 
 
 def _event(kind: EventKind, segment: Segment, note: str = "") -> Event:
-    y = segment.y_end
-    if segment.kind == 3:
-        velocity = y[3:6] / segment.mass
-    else:
-        velocity = segment.velocity()[-1]
-    return Event(kind, segment.t_end, y[0:3].copy(), velocity, note)
+    return Event(kind, segment.t_end, segment.y_end[0:3], segment.end_velocity(), note)
+
+
+def _highest(segments: list[Segment]) -> Event:
+    """APOGEE event at the highest stored sample of ``segments`` (6-DOF)."""
+    best = max(((seg, int(np.argmax(seg.y[:, 2]))) for seg in segments), key=lambda s_i: s_i[0].y[s_i[1], 2])
+    seg, i = best
+    table = seg.inputs.timetable
+    mass = float(np.interp(seg.t[i] - seg.inputs.params[P_T_IGNITION], table[:, 0], table[:, 2]))
+    return Event(EventKind.APOGEE, float(seg.t[i]), seg.y[i, 0:3].copy(), seg.y[i, 7:10] / mass)
 
 
 def _failure(segment: Segment, what: str) -> str | None:
@@ -124,10 +129,24 @@ def ascend(
         events.append(_event(EventKind.RAIL_EXIT, rail))
         t, y = rail.t_end, rail.y_end
     free = inputs.with_params(ON_RAIL=0.0)
+    burn_end = burn_end_time(config)
+    if rail_length <= 0 and until is None and burn_end > t:
+        # A stage set free with its motor still to burn (an upper stage; a booster parted
+        # early): fly the burn first, so that the momentary standstill of a separation at
+        # apogee is not taken for this stage's apogee.
+        powered = rigid_body("powered", free, t, y, burn_end, [(ig.EVENT_ALTITUDE, 0.0, -1)], stops, tolerance)
+        segments.append(powered)
+        if powered.status == ig.STATUS_EVENT:
+            return segments, [_event(EventKind.GROUND, powered)], None
+        if powered.status != ig.STATUS_T_END:
+            return segments, events, _failure(powered, "in powered flight")
+        t, y = powered.t_end, powered.y_end
     if rail_length <= 0 and y[9] < 0.0 and until is None:
-        # Already coming down (a stage separated after its apogee): apogee is now.
+        # Already coming down (separated after its apogee, or it peaked under thrust):
+        # the apogee is the highest point flown so far; recovery starts from here.
         start = Segment("ascent", 6, np.array([t]), y[None, :].copy(), ig.STATUS_EVENT, 0, inputs=free)
-        return [start], [_event(EventKind.APOGEE, start)], None
+        top = _highest(segments + [start])
+        return segments + [start], [top], None
     t_end = until if until is not None else t + MAX_PHASE_S
     flight = rigid_body("ascent", free, t, y, t_end,
                         [(ig.EVENT_VERTICAL_MOMENTUM, 0.0, -1), (ig.EVENT_ALTITUDE, 0.0, -1)], stops, tolerance)

@@ -60,6 +60,15 @@ class Segment:
         """State at the last sample."""
         return self.y[-1].copy()
 
+    def end_velocity(self) -> np.ndarray:
+        """Ground velocity at the last sample, m/s (P/m; no pass over the segment)."""
+        y = self.y[-1]
+        if self.kind == 3:
+            return y[3:6] / self.mass
+        table = self.inputs.timetable
+        mass = float(np.interp(self.t[-1] - self.inputs.params[d.P_T_IGNITION], table[:, 0], table[:, 2]))
+        return y[7:10] / mass
+
     def velocity(self) -> np.ndarray:
         """Ground velocity (n, 3) in m/s."""
         if self.kind == 3:

@@ -11,6 +11,8 @@ failure: the stages still separate, no canopy opens (manual §3.5).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from rocketsim.atmosphere.table import AtmosphereTable
@@ -85,6 +87,8 @@ def fly_staged(
     if events and events[-1].kind == EventKind.APOGEE:
         warnings.append(f"the stacked rocket reached apogee at {t:.2f} s, before the separation time "
                         f"{t_sep:g} s; the stages separate at apogee")
+        # The upper motor's delay counts from the separation that really happened.
+        upper = replace(upper, ignition_time=t + mission.staging.ignition_delay)
     velocity = y[7:10] / mass_at(combined, t)
     events = list(events) + [Event(EventKind.SEPARATION, t, y[0:3].copy(), velocity)]
     combined_leg = Leg("combined", combined, tuple(segments), tuple(events))

@@ -31,24 +31,22 @@ def segment(table: np.ndarray, x: float) -> int:
 
 
 @njit(cache=True)
-def interp_row(table: np.ndarray, x: float, out: np.ndarray, slope: np.ndarray) -> None:
-    """Fill ``out[j]`` with column j+1 at ``x``, and ``slope[j]`` with its d/dx (0 outside)."""
-    n = table.shape[0]
-    m = table.shape[1] - 1
-    i = segment(table, x)
+def atmosphere_at(atmos: np.ndarray, altitude: float) -> tuple:
+    """(wind east, north, up, density, temperature) at ``altitude`` from the (n, 6)
+    atmosphere table: one search, linear between rows, held outside the table."""
+    n = atmos.shape[0]
+    i = segment(atmos, altitude)
     if i < 0 or i >= n - 1:
-        row = 0 if i < 0 else n - 1
-        for j in range(m):
-            out[j] = table[row, j + 1]
-            slope[j] = 0.0
-        return
-    dx = table[i + 1, 0] - table[i, 0]
-    w = (x - table[i, 0]) / dx
-    for j in range(m):
-        a = table[i, j + 1]
-        b = table[i + 1, j + 1]
-        out[j] = a + w * (b - a)
-        slope[j] = (b - a) / dx
+        k = 0 if i < 0 else n - 1
+        return atmos[k, 1], atmos[k, 2], atmos[k, 3], atmos[k, 4], atmos[k, 5]
+    w = (altitude - atmos[i, 0]) / (atmos[i + 1, 0] - atmos[i, 0])
+    return (
+        atmos[i, 1] + w * (atmos[i + 1, 1] - atmos[i, 1]),
+        atmos[i, 2] + w * (atmos[i + 1, 2] - atmos[i, 2]),
+        atmos[i, 3] + w * (atmos[i + 1, 3] - atmos[i, 3]),
+        atmos[i, 4] + w * (atmos[i + 1, 4] - atmos[i, 4]),
+        atmos[i, 5] + w * (atmos[i + 1, 5] - atmos[i, 5]),
+    )
 
 
 @njit(cache=True)

@@ -188,7 +188,9 @@ def airframe_mass_properties(parts: tuple[Part, ...] | list[Part], overrides: Ma
     """Airframe (motor excluded) mass, CG and inertia, honouring ``overrides``.
 
     Each override replaces the computed value. An overridden CG without an overridden
-    ``ixx`` gets the parts' pitch inertia about that CG (parallel axis). When the parts
+    ``ixx`` gets the parts' pitch inertia about that CG (parallel axis); an overridden mass
+    without overridden inertias scales the parts' inertias by the mass ratio. A zero
+    inertia (all mass on the axis at one point) is replaced by a thin-tube estimate. When the parts
     carry no mass at all, the inertia not given is that of a thin tube of the body's size
     with the overridden mass (see :func:`_massless_estimate`).
     """
@@ -203,9 +205,19 @@ def airframe_mass_properties(parts: tuple[Part, ...] | list[Part], overrides: Ma
         front = geometry.body_front(parts)
         cg = ov_cg if ov_cg is not None else front + geometry.body_length(parts) / 2.0
         props = _massless_estimate(parts, ov_mass or 0.0, cg)
+    mass = props.mass if ov_mass is None else ov_mass
+    ixx, izz = props.ixx, props.izz
+    if ov_mass is not None and computed_mass > 0.0:
+        # An overridden mass with the parts' mass distribution: inertia scales with mass.
+        ixx, izz = ixx * ov_mass / computed_mass, izz * ov_mass / computed_mass
+    if (ixx <= 0.0 or izz <= 0.0) and mass > 0.0:
+        # Everything on the axis at one point (a bare point-mass design): no real body has
+        # zero inertia, and the flight kernel divides by it; use the thin-tube estimate.
+        floor = _massless_estimate(parts, mass, props.cg)
+        ixx, izz = (ixx if ixx > 0.0 else floor.ixx), (izz if izz > 0.0 else floor.izz)
     return MassProperties(
-        mass=props.mass if ov_mass is None else ov_mass,
+        mass=mass,
         cg=props.cg,
-        ixx=props.ixx if ov_ixx is None else ov_ixx,
-        izz=props.izz if ov_izz is None else ov_izz,
+        ixx=ixx if ov_ixx is None else ov_ixx,
+        izz=izz if ov_izz is None else ov_izz,
     )

@@ -1,15 +1,20 @@
 """Design figures of a mission's configurations, for ``rocketsim info`` (pure data).
 
-Cd is quoted at zero angle of attack and the Reynolds number of flight at
-:data:`TYPICAL_SPEED_MPS` through sea-level ISA air over the rocket's length, below the
-compressibility range.
+Cd is quoted at zero angle of attack for flight at :data:`TYPICAL_SPEED_MPS` through
+sea-level ISA air: the DATCOM table at that Reynolds number (over the rocket's length)
+times the compressibility factor at that Mach number, or the override (``aero.cd``, or
+``aero.cd_mach`` at that Mach number) when the mission gives one — the value the flight
+uses there.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-from rocketsim.atmosphere.isa import dynamic_viscosity, isa
+import numpy as np
+
+from rocketsim.aero.compressibility import compressibility_factor
+from rocketsim.atmosphere.isa import dynamic_viscosity, isa, speed_of_sound
 from rocketsim.mission.model import Mission
 from rocketsim.rocket.configuration import Configuration, single_stage_configuration
 
@@ -17,10 +22,21 @@ TYPICAL_SPEED_MPS = 100.0
 LOW_MARGIN_CAL = 1.0
 
 
+def _typical_cd(config: Configuration, reynolds: float, mach: float) -> float:
+    """Zero-α Cd the flight uses at the typical speed (see the module docstring)."""
+    if config.aero.cd is not None:
+        return float(config.aero.cd)
+    if config.aero.cd_mach:
+        table = np.array(config.aero.cd_mach, dtype=float)
+        return float(np.interp(mach, table[:, 0], table[:, 1]))
+    return float(config.drag.at(0.0, reynolds)) * float(compressibility_factor(mach))
+
+
 def configuration_report(config: Configuration) -> dict[str, Any]:
     """Mass, CG, CP, CNa, Cd and static margin of one configuration (SI, margins in calibres)."""
     t, _, rho = isa(0.0)
     reynolds = float(rho) * TYPICAL_SPEED_MPS * config.length / float(dynamic_viscosity(t))
+    mach = TYPICAL_SPEED_MPS / float(speed_of_sound(t))
     tt = config.timetable
     report: dict[str, Any] = {
         "name": config.name,
@@ -35,7 +51,7 @@ def configuration_report(config: Configuration) -> dict[str, Any]:
         "izz_liftoff_kgm2": round(float(tt.izz[0]), 6),
         "cp_m": round(config.xcp, 4),
         "cna_per_rad": round(config.cna, 4),
-        "cd0": round(float(config.drag.at(0.0, reynolds)), 4) if config.aero.cd is None else config.aero.cd,
+        "cd0": round(_typical_cd(config, reynolds, mach), 4),
         "cd_reynolds": round(reynolds, -3),
         "static_margin_liftoff_cal": round(config.static_margin(float(tt.cg_m[0])), 3),
         "static_margin_burnout_cal": round(config.static_margin(float(tt.cg_m[-1])), 3),

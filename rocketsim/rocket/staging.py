@@ -8,8 +8,9 @@ From ``[[stages]]`` (top first; positions from the nose tip of the stacked rocke
   is not outer surface while stacked, and the packed canopies are plain mass.
 * ``upper`` — the upper stage as given; its motor lights ``ignition_delay`` s after
   separation (no motor: a boosted dart).
-* ``booster`` — the booster's parts plus its burnt-out motor as a cylinder of the dry
-  mass, re-referenced so that the booster's own front is at 0.
+* ``booster`` — the booster's parts and its motor (lit at lift-off, so burnt out by any
+  separation after burnout — the manual's dry-mass cylinder — and still burning if the
+  stages part earlier), re-referenced so that the booster's own front is at 0.
 
 Airframe mass properties are computed per stage (honouring each stage's overrides) and the
 combined airframe is their parallel-axis sum, so the three configurations always add up.
@@ -20,10 +21,10 @@ from __future__ import annotations
 from dataclasses import replace
 
 from rocketsim.errors import InputError
-from rocketsim.mission.model import AeroOverrides, MassOverrides, Mission, Recovery, Stage
+from rocketsim.mission.model import AeroOverrides, MassOverrides, Mission, Recovery
 from rocketsim.rocket import geometry
 from rocketsim.rocket.configuration import Configuration, build_configuration
-from rocketsim.rocket.mass import MassProperties, airframe_mass_properties
+from rocketsim.rocket.mass import MassProperties, airframe_mass_properties, part_inertia
 from rocketsim.rocket.motor import MotorMount
 from rocketsim.rocket.parts import Cylinder, FinSet, Parachute, Part, PointMass
 
@@ -76,8 +77,19 @@ def _as_overrides(props: MassProperties) -> MassOverrides:
     return MassOverrides(props.mass, props.cg, props.ixx, props.izz)
 
 
+def _cylinder_mass(cylinder: Cylinder) -> MassProperties:
+    item = part_inertia(cylinder, (cylinder,))
+    return MassProperties(item.mass, item.cg, item.i_pitch, item.i_roll)
+
+
 def staged_configurations(mission: Mission) -> dict[str, Configuration]:
-    """``{"combined": …, "upper": …, "booster": …}`` for a two-stage mission."""
+    """``{"combined": …, "upper": …, "booster": …}`` for a two-stage mission.
+
+    Each stage's airframe (its parts with its own overrides, motor excluded) is computed
+    once; the stack's airframe is their sum plus the upper motor carried loaded. The
+    booster keeps its motor (lit at lift-off), so a separation before burnout hands the
+    booster its remaining propellant and thrust, and its masses always add up.
+    """
     if len(mission.stages) != 2 or mission.staging is None:
         raise InputError.single(
             mission.source_label, "stages",
@@ -88,51 +100,30 @@ def staged_configurations(mission: Mission) -> dict[str, Configuration]:
     staging = mission.staging
     if booster.motor is None:
         raise InputError.single(mission.source_label, "stages[1].motor", "the booster needs a motor")
-    upper_carried = upper.parts + ((motor_as_cylinder(upper.motor, loaded=True),) if upper.motor else ())
-    upper_air = airframe_mass_properties(upper_carried, upper.overrides if upper.motor is None else _carried(upper))
+    upper_air = airframe_mass_properties(upper.parts, upper.overrides)
     booster_air = airframe_mass_properties(booster.parts, booster.overrides)
-    combined_parts = _as_mass(_hide_covered(upper_carried, booster.parts) + booster.parts)
+    stack_air = combine_mass(upper_air, booster_air)
+    carried: tuple[Part, ...] = ()
+    if upper.motor is not None:
+        carried = (motor_as_cylinder(upper.motor, loaded=True),)
+        stack_air = combine_mass(stack_air, _cylinder_mass(carried[0]))
+    combined_parts = _as_mass(_hide_covered(upper.parts + carried, booster.parts) + booster.parts)
     combined = build_configuration(
-        "combined", combined_parts, booster.motor, AeroOverrides(), _as_overrides(combine_mass(upper_air, booster_air)),
-        Recovery(0.0),
+        "combined", combined_parts, booster.motor, AeroOverrides(), _as_overrides(stack_air), Recovery(0.0),
     )
     upper_config = build_configuration(
         upper.name, upper.parts, upper.motor, upper.aero, upper.overrides, upper.recovery,
         ignition_time=staging.separation_time + staging.ignition_delay,
     )
     front = geometry.body_front(booster.parts)
-    spent = motor_as_cylinder(booster.motor, loaded=False)
-    booster_parts = _shift(booster.parts + (spent,), front)
     booster_overrides = booster.overrides
     if booster_overrides is not None and booster_overrides.cg is not None:
         booster_overrides = replace(booster_overrides, cg=booster_overrides.cg - front)
     booster_config = build_configuration(
-        booster.name, booster_parts, None, booster.aero, _with_spent_motor(booster_overrides, booster_parts),
-        booster.recovery,
+        booster.name, _shift(booster.parts, front), MotorMount(booster.motor.motor, booster.motor.position - front),
+        booster.aero, booster_overrides, booster.recovery,
     )
     return {"combined": combined, "upper": upper_config, "booster": booster_config}
-
-
-def _carried(stage: Stage) -> MassOverrides | None:
-    """Overrides of an upper stage whose motor is carried inert (added to the override mass)."""
-    ov = stage.overrides
-    if ov is None or ov.mass is None:
-        return ov
-    motor = stage.motor.motor
-    x_motor = stage.motor.position + motor.length_m / 2.0
-    mass = ov.mass + motor.loaded_mass_kg
-    cg = None if ov.cg is None else (ov.mass * ov.cg + motor.loaded_mass_kg * x_motor) / mass
-    return MassOverrides(mass, cg, None, None)
-
-
-def _with_spent_motor(ov: MassOverrides | None, parts: tuple[Part, ...]) -> MassOverrides | None:
-    """A booster's airframe override excludes its motor; add the burnt-out motor to it."""
-    if ov is None or ov.mass is None:
-        return ov
-    spent = parts[-1]
-    mass = ov.mass + spent.mass
-    cg = None if ov.cg is None else (ov.mass * ov.cg + spent.mass * (spent.position + spent.length / 2)) / mass
-    return MassOverrides(mass, cg, None, None)
 
 
 def booster_front(mission: Mission) -> float:

@@ -35,7 +35,7 @@ def test_configuration_masses_add_up(name: str) -> None:
     configs = staged_configurations(mission)
     combined, upper, booster = configs["combined"], configs["upper"], configs["booster"]
     # After the booster burn: stacked = upper (motor loaded) + booster (motor burnt out).
-    assert combined.burnout_mass == pytest.approx(upper.liftoff_mass + booster.liftoff_mass, rel=1e-12)
+    assert combined.burnout_mass == pytest.approx(upper.liftoff_mass + booster.burnout_mass, rel=1e-12)
     # Hand sum from the mission file: every part mass, both motors loaded at lift-off.
     parts = sum(q.mass for st in mission.stages for q in st.parts)
     motors = sum(st.motor.motor.loaded_mass_kg for st in mission.stages if st.motor)
