@@ -9,9 +9,10 @@
   a queue and send rows back. A failed run (abort or exception) is a row with status
   ``failed`` and its reason; it never stops the others.
 * Rows are written in index order as they arrive (a reorder buffer) and flushed. If the
-  run is stopped (Ctrl-C, or the progress callback raises), the workers are terminated,
-  the rows still buffered are written too, and the exception propagates: every finished
-  run is on disk.
+  run is stopped (Ctrl-C, or the progress callback raises), the workers are told to stop
+  and send what they finished; those rows, the ones still in the results queue and the
+  ones still buffered are written too, the workers are gone, and the exception
+  propagates: every finished run is on disk.
 * ``resume=True`` reads the existing file, keeps its complete rows with the same seed and
   columns, runs only the missing indices, and finally rewrites the file (atomically) in
   index order, so it equals an uninterrupted run's file byte for byte.
@@ -216,51 +217,109 @@ def _chunks(indices: Sequence[int], jobs: int, chunk_size: int | None) -> list[l
     return [list(indices[k : k + size]) for k in range(0, len(indices), size)]
 
 
-def _worker(job: RunJob, tasks, results) -> None:  # runs in a forked child
+#: Seconds the workers get, once told to stop, to send the runs they finished and exit
+#: (each finishes at most the run it is flying) before they are terminated.
+STOP_GRACE_S = 10.0
+
+Batch = list[tuple[int, list[str]]]
+
+
+def _worker(job: RunJob, tasks, results, stop) -> None:  # runs in a forked child
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops us
-    while True:
+    while not stop.is_set():
         chunk = tasks.get()
         if chunk is None:
             return
-        results.put(job.run_chunk(chunk))
+        batch: Batch = []
+        for index in chunk:
+            if stop.is_set():  # told to stop: send what is finished, leave the rest
+                break
+            batch.append((int(index), job.run(int(index))))
+        results.put(batch)
 
 
-def _serial(job: RunJob, chunks: list[list[int]]) -> Iterable[list[tuple[int, list[str]]]]:
-    for chunk in chunks:
-        yield job.run_chunk(chunk)
+class _SerialPool:
+    """The runs in this process, one chunk at a time (``jobs == 1``)."""
+
+    def __init__(self, job: RunJob, chunks: list[list[int]]) -> None:
+        self.job, self.chunks = job, chunks
+
+    def batches(self) -> Iterator[Batch]:
+        for chunk in self.chunks:
+            yield self.job.run_chunk(chunk)
+
+    def stop(self) -> list[Batch]:
+        return []
 
 
-def _parallel(job: RunJob, chunks: list[list[int]], jobs: int) -> Iterable[list[tuple[int, list[str]]]]:
-    ctx = mp.get_context("fork")
-    tasks, results = ctx.Queue(), ctx.Queue()
-    for chunk in chunks:
-        tasks.put(chunk)
-    for _ in range(jobs):
-        tasks.put(None)
-    workers = [ctx.Process(target=_worker, args=(job, tasks, results), daemon=True) for _ in range(jobs)]
-    for w in workers:
-        w.start()
-    try:
-        for _ in range(len(chunks)):
+class _ForkPool:
+    """``jobs`` forked workers pulling chunks from a queue and sending rows back.
+
+    :meth:`stop` is how the runs end early (Ctrl-C, a raising progress callback): the
+    workers are told to stop, finish the run they are flying and send what they have;
+    every batch that reaches the results queue is returned to be written. A worker still
+    busy after :data:`STOP_GRACE_S` is terminated (what it had not sent is lost).
+    """
+
+    def __init__(self, job: RunJob, chunks: list[list[int]], jobs: int) -> None:
+        ctx = mp.get_context("fork")
+        self.count = len(chunks)
+        self.tasks, self.results, self.halt = ctx.Queue(), ctx.Queue(), ctx.Event()
+        for chunk in chunks:
+            self.tasks.put(chunk)
+        for _ in range(jobs):
+            self.tasks.put(None)
+        self.workers = [ctx.Process(target=_worker, args=(job, self.tasks, self.results, self.halt), daemon=True)
+                        for _ in range(jobs)]
+        self.closed = False
+        for w in self.workers:
+            w.start()
+
+    def batches(self) -> Iterator[Batch]:
+        for _ in range(self.count):
             while True:
                 try:
-                    batch = results.get(timeout=0.5)
+                    batch = self.results.get(timeout=0.5)
                     break
                 except queue.Empty:
-                    if not any(w.is_alive() for w in workers):
+                    if not any(w.is_alive() for w in self.workers):
                         raise RuntimeError("every Monte Carlo worker process exited early") from None
             yield batch
-        for w in workers:
+        for w in self.workers:
             w.join(timeout=5.0)
-    finally:
-        for w in workers:
-            if w.is_alive():
-                w.terminate()
-        for w in workers:
-            w.join(timeout=5.0)
-        for q in (tasks, results):
-            q.close()
-            q.cancel_join_thread()
+
+    def stop(self) -> list[Batch]:
+        """Stop the workers (if still running) and return the batches they sent meanwhile."""
+        if self.closed:
+            return []
+        self.closed = True
+        self.halt.set()
+        late: list[Batch] = []
+        try:
+            deadline = time.monotonic() + STOP_GRACE_S
+            # Keep reading while they exit: a worker whose results are still in its queue's
+            # pipe buffer cannot exit until they are read.
+            while any(w.is_alive() for w in self.workers) and time.monotonic() < deadline:
+                try:
+                    late.append(self.results.get(timeout=0.05))
+                except queue.Empty:
+                    pass
+            if not any(w.is_alive() for w in self.workers):  # every sender is gone: each message is whole
+                while True:
+                    try:
+                        late.append(self.results.get_nowait())
+                    except queue.Empty:
+                        break
+        finally:  # also on a second Ctrl-C meanwhile; a terminated worker may leave half a message, read no more
+            for w in self.workers:
+                if w.is_alive():
+                    w.terminate()
+            for w in self.workers:
+                w.join(timeout=5.0)
+            for q in (self.tasks, self.results):
+                q.close()
+                q.cancel_join_thread()
+        return late
 
 
 def default_jobs() -> int:
@@ -311,18 +370,29 @@ def run_monte_carlo(
     rows = dict(done)
     with open_for_append(path, columns, appending=bool(resume and done)) as handle:
         writer = OrderedWriter(handle, todo)
-        batches = _serial(job, chunks) if jobs == 1 or len(chunks) == 1 else _parallel(job, chunks, min(jobs, len(chunks)))
+        pool = _SerialPool(job, chunks) if jobs == 1 or len(chunks) == 1 else _ForkPool(job, chunks, min(jobs, len(chunks)))
+
+        def write(batch: Batch) -> None:
+            nonlocal failed
+            for index, row in batch:
+                writer.add(index, [row])
+                rows[index] = row
+                failed += row[2] != "ok"
+
+        batches = pool.batches()
         try:
             for batch in batches:
-                for index, row in batch:
-                    writer.add(index, [row])
-                    rows[index] = row
-                    failed += row[2] != "ok"
+                write(batch)
                 if progress is not None:
                     progress(Progress(len(rows), n, failed, resumed, time.perf_counter() - start))
         except BaseException:
+            for batch in pool.stop():  # runs finished but not yet read: on disk too
+                write(batch)
             writer.drain()
             raise
+        finally:
+            batches.close()
+            pool.stop()
     if resume and done:  # restore index order: the same bytes as an uninterrupted run
         rewrite_in_order(path, columns, seed, n)
     return MonteRuns(columns, legs, rows, seed, nominal, resumed)

@@ -125,3 +125,44 @@ def test_resume_after_a_row_cut_inside_its_last_number(prepared, model, tmp_path
     resumed = run_monte_carlo(prepared, model, n=6, seed=12, runs_csv=part, jobs=1, resume=True)
     assert resumed.resumed == 5
     assert part.read_text() == text
+
+
+def test_a_raising_progress_callback_keeps_every_finished_run_and_stops_the_workers(prepared, model, tmp_path,
+                                                                                     monkeypatch):
+    import multiprocessing as mp
+    import os
+    import time
+
+    log = tmp_path / "finished.log"
+    real_run = runner_mod.RunJob.run
+
+    def logged(self, index):  # inherited by the forked workers: each finished run adds a line
+        row = real_run(self, index)
+        fd = os.open(log, os.O_WRONLY | os.O_APPEND | os.O_CREAT)
+        try:
+            os.write(fd, f"{index}\n".encode())
+        finally:
+            os.close(fd)
+        return row
+
+    monkeypatch.setattr(runner_mod.RunJob, "run", logged)
+    calls = []
+
+    def slow_then_stop(p):
+        calls.append(p.done)
+        time.sleep(0.2)  # meanwhile the workers queue more batches
+        if len(calls) == 3:
+            raise _Stop
+
+    path = tmp_path / "r.csv"
+    stopped = None
+    try:  # not pytest.raises: keep the traceback (and whatever its frames hold) alive, as a caller would
+        run_monte_carlo(prepared, model, n=1500, seed=4, runs_csv=path, jobs=2, chunk_size=2, progress=slow_then_stop)
+    except _Stop as exc:
+        stopped = exc
+    assert stopped is not None and stopped.__traceback__ is not None
+    assert mp.active_children() == []
+    finished = {int(line) for line in log.read_text().split()}
+    on_disk = {int(line.split(",")[0]) for line in path.read_text().splitlines()[1:]}
+    assert finished <= on_disk
+    assert len(on_disk) > calls[-1]  # rows still in the queue when the callback raised were written too
