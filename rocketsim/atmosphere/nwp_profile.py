@@ -27,12 +27,13 @@ Roles: ``u, v, p_rho, p_theta, p_surface, temperature`` (manual table 2) plus th
 from __future__ import annotations
 
 from dataclasses import dataclass
-from datetime import datetime, timezone
+from datetime import datetime
 from typing import Sequence
 
 import cftime
 import numpy as np
 
+from rocketsim.atmosphere.interpolate import bracket, time_weights, utc_naive
 from rocketsim.atmosphere.isa import G0, geometric_altitude, geopotential_altitude
 from rocketsim.atmosphere.rotated_pole import eqtoll, is_unrotated, rotate_winds_to_true
 from rocketsim.atmosphere.table import AtmosphereTable
@@ -98,26 +99,10 @@ def _site_on_grid(site: Site, grid: HorizontalGrid) -> tuple[float, float]:
     return lat, (shifted[0] if shifted else lon)
 
 
-def _bracket(axis: np.ndarray, value: float) -> tuple[int, float] | None:
-    """(i, w) with axis[i] ≤ value ≤ axis[i+1] (either axis direction), w the fraction; or None."""
-    a = np.asarray(axis, dtype=float)
-    if a.size < 2 or not np.all(np.isfinite(a)):
-        return None
-    flip = a[0] > a[-1]
-    b = a[::-1] if flip else a
-    if not np.all(np.diff(b) > 0) or not b[0] <= value <= b[-1]:
-        return None
-    i = int(min(max(np.searchsorted(b, value, side="right") - 1, 0), b.size - 2))
-    w = (value - b[i]) / (b[i + 1] - b[i])
-    if flip:  # index in the original (descending) order
-        return a.size - 2 - i, 1.0 - w
-    return i, w
-
-
 def _bilinear(snap: FieldSnapshot, site: Site) -> np.ndarray:
     """Bilinear interpolation of every level of ``snap`` to the site (FORMATS §3.4)."""
     y, x = _site_on_grid(site, snap.grid)
-    bx, by = _bracket(snap.grid.x_deg, x), _bracket(snap.grid.y_deg, y)
+    bx, by = bracket(snap.grid.x_deg, x), bracket(snap.grid.y_deg, y)
     if bx is None or by is None:
         raise InputError.single(
             snap.source, snap.role,
@@ -134,8 +119,7 @@ def _bilinear(snap: FieldSnapshot, site: Site) -> np.ndarray:
 
 def _to_calendar(time: datetime, calendar: str, source: str) -> float:
     """Launch time (naive = UTC) as seconds since 1970 in ``calendar``."""
-    if time.tzinfo is not None:
-        time = time.astimezone(timezone.utc).replace(tzinfo=None)
+    time = utc_naive(time)
     try:
         t = cftime.datetime(time.year, time.month, time.day, time.hour, time.minute, time.second,
                             calendar=calendar)
@@ -168,16 +152,17 @@ def _column(role: str, snaps: list[FieldSnapshot], time: datetime, site: Site) -
     order = np.argsort(seconds, kind="stable")
     seconds, timed = seconds[order], [timed[k] for k in order]
     t = _to_calendar(time, calendar, timed[0].source)
-    if t < seconds[0] - TIME_TOLERANCE_S or t > seconds[-1] + TIME_TOLERANCE_S:
+    pairs = time_weights(seconds, t, TIME_TOLERANCE_S)
+    if pairs is None:
         first, last = timed[0].time, timed[-1].time
         raise InputError.single(
             timed[0].source, role,
             f"launch time {time:%Y-%m-%d %H:%M:%S} is outside the data's valid times {first} .. {last}")
-    k = int(np.clip(np.searchsorted(seconds, t, side="right") - 1, 0, len(timed) - 1))
-    if k == len(timed) - 1 or abs(t - seconds[k]) <= TIME_TOLERANCE_S:
+    k = pairs[0][0]
+    if len(pairs) == 1:
         return _Column(_bilinear(timed[k], site), timed[k])
-    lo, hi = _bilinear(timed[k], site), _bilinear(timed[k + 1], site)
-    w = (t - seconds[k]) / (seconds[k + 1] - seconds[k])
+    k_hi, w = pairs[1]
+    lo, hi = _bilinear(timed[k], site), _bilinear(timed[k_hi], site)
     if role in _PRESSURE_ROLES:
         if np.any(lo <= 0) or np.any(hi <= 0):
             raise InputError.single(timed[k].source, role, "pressure must be positive (Pa)")

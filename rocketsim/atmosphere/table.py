@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 #: CSV header of the atmosphere table, in column order.
 COLUMNS: tuple[str, ...] = (
@@ -67,17 +68,24 @@ class AtmosphereTable:
         )  # type: ignore[return-value]
 
 
-def with_constant_wind(table: AtmosphereTable, speed_mps: float, from_deg: float) -> AtmosphereTable:
-    """Add a constant horizontal wind of ``speed_mps`` blowing FROM bearing ``from_deg``.
+def wind_from(speed_mps: ArrayLike, from_deg: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """The air's velocity (east, north) in m/s for a wind of ``speed_mps`` blowing FROM
+    bearing ``from_deg`` (degrees clockwise from true north): the air moves toward
+    from + 180°, so east = −V sin θ, north = −V cos θ (FORMATS.md §4.4: 270°/25 kt →
+    east +12.861 m/s; 045°/10 kt → east = north = −3.638 m/s)."""
+    v = np.asarray(speed_mps, dtype=float)
+    rad = np.radians(np.asarray(from_deg, dtype=float))
+    return -v * np.sin(rad), -v * np.cos(rad)
 
-    The air moves toward ``from_deg + 180°``: east component −speed·sin(from),
-    north component −speed·cos(from) (bearings clockwise from true north).
-    """
-    rad = np.radians(from_deg)
+
+def with_constant_wind(table: AtmosphereTable, speed_mps: float, from_deg: float) -> AtmosphereTable:
+    """Add a constant horizontal wind of ``speed_mps`` blowing FROM bearing ``from_deg``
+    (components from :func:`wind_from`)."""
+    east, north = wind_from(speed_mps, from_deg)
     return AtmosphereTable(
         table.altitude_m,
-        table.wind_east_mps - speed_mps * np.sin(rad),
-        table.wind_north_mps - speed_mps * np.cos(rad),
+        table.wind_east_mps + east,
+        table.wind_north_mps + north,
         table.wind_up_mps,
         table.density_kgm3,
         table.temperature_K,

@@ -23,12 +23,13 @@ in pressure levels below the ground).
 
 from __future__ import annotations
 
-from datetime import datetime, timezone
+from datetime import datetime
 from pathlib import Path
 
 import netCDF4
 import numpy as np
 
+from rocketsim.atmosphere.interpolate import bracket, time_weights, utc_naive
 from rocketsim.atmosphere.isa import G0, R_AIR, geometric_altitude
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.errors import InputError
@@ -47,13 +48,6 @@ def _find(ds: netCDF4.Dataset, names: tuple[str, ...], what: str, source: str) -
         if name in ds.variables:
             return name
     raise InputError.single(source, "", f"no {what} variable (looked for {', '.join(names)})")
-
-
-def _utc_naive(time: datetime) -> datetime:
-    """``time`` as a naive UTC datetime (naive input is already UTC)."""
-    if time.tzinfo is not None:
-        time = time.astimezone(timezone.utc).replace(tzinfo=None)
-    return time
 
 
 def _field(ds: netCDF4.Dataset, name: str, dims: tuple[str, str, str, str], source: str) -> np.ndarray:
@@ -87,13 +81,10 @@ def _axis_weights(axis: np.ndarray, x: float, what: str, source: str, nearest: b
         raise InputError.single(source, "", f"site {what} {x:g} is outside the file's {lo:g} … {hi:g}")
     if nearest:
         return [(int(np.argmin(np.abs(axis - x))), 1.0)]
-    ascending = axis[-1] > axis[0]
-    a = axis if ascending else axis[::-1]
-    i = int(np.clip(np.searchsorted(a, x, side="right") - 1, 0, len(a) - 2))
-    w = (x - a[i]) / (a[i + 1] - a[i])
-    if not ascending:
-        i = len(axis) - 2 - i
-        return [(i, w), (i + 1, 1.0 - w)]
+    found = bracket(axis, x)
+    if found is None:
+        raise InputError.single(source, "", f"the {what} values are not strictly monotonic")
+    i, w = found
     return [(i, 1.0 - w), (i + 1, w)]
 
 
@@ -102,19 +93,14 @@ def _time_weights(ds: netCDF4.Dataset, name: str, time: datetime, source: str) -
     var = ds.variables[name]
     calendar = getattr(var, "calendar", "standard")
     values = np.asarray(var[:], dtype=float)
-    target = float(netCDF4.date2num(_utc_naive(time), var.units, calendar))
-    order = np.argsort(values)
-    values = values[order]
-    if not values[0] <= target <= values[-1]:
-        first, last = (netCDF4.num2date(v, var.units, calendar) for v in (values[0], values[-1]))
+    target = float(netCDF4.date2num(utc_naive(time), var.units, calendar))
+    pairs = time_weights(values, target)
+    if pairs is None:
+        first, last = (netCDF4.num2date(v, var.units, calendar) for v in (values.min(), values.max()))
         raise InputError.single(
-            source, "", f"time {_utc_naive(time).isoformat()} UTC is outside the file's {first} … {last}"
+            source, "", f"time {utc_naive(time).isoformat()} UTC is outside the file's {first} … {last}"
         )
-    if len(values) == 1:
-        return [(int(order[0]), 1.0)]
-    i = int(np.clip(np.searchsorted(values, target, side="right") - 1, 0, len(values) - 2))
-    w = (target - values[i]) / (values[i + 1] - values[i])
-    return [(int(order[i]), 1.0 - w), (int(order[i + 1]), w)]
+    return pairs
 
 
 def read_era5(

@@ -1,6 +1,7 @@
 """Meteorological units → SI, in one table (STYLE §4), and FROM-direction winds.
 
-Used by the F214 and University of Wyoming sounding readers. Exact factors:
+Used by the F214 and University of Wyoming sounding readers. :func:`wind_from` is
+:func:`rocketsim.atmosphere.table.wind_from`, re-exported here for them. Exact factors:
 1 ft = 0.3048 m (international foot, 1959); 1 kt = 1852/3600 m/s (international nautical
 mile, 1929) — *not* the 0.447 m/s of one mile per hour, the toolbox's f214read fault
 (``../reference/crs/history/README.md``); °C → K adds 273.15; 1 hPa = 100 Pa.
@@ -10,6 +11,10 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike
+
+from rocketsim.atmosphere.table import wind_from
+
+__all__ = ["TO_SI", "to_si", "wind_from"]
 
 #: Unit name → (factor, offset): SI value = factor · value + offset.
 TO_SI: dict[str, tuple[float, float]] = {
@@ -29,12 +34,3 @@ def to_si(value: ArrayLike, unit: str) -> np.ndarray:
     factor, offset = TO_SI[unit]
     return factor * np.asarray(value, dtype=float) + offset
 
-
-def wind_from(speed_mps: ArrayLike, from_deg: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-    """The air's velocity (east, north) in m/s for a wind of ``speed_mps`` blowing FROM
-    bearing ``from_deg`` (degrees clockwise from true north): the air moves toward
-    from + 180°, so east = −V sin θ, north = −V cos θ (FORMATS.md §4.4: 270°/25 kt →
-    east +12.861 m/s; 045°/10 kt → east = north = −3.638 m/s)."""
-    v = np.asarray(speed_mps, dtype=float)
-    rad = np.radians(np.asarray(from_deg, dtype=float))
-    return -v * np.sin(rad), -v * np.cos(rad)
