@@ -13,8 +13,8 @@
   and send what they finished; those rows, the ones still in the results queue and the
   ones still buffered are written too, the workers are gone, and the exception
   propagates: every finished run is on disk.
-* ``resume=True`` reads the existing file, keeps its complete rows with the same seed and
-  columns, runs only the missing indices, and finally rewrites the file (atomically) in
+* ``resume=True`` scans the existing file (a mask of the finished runs, not the rows),
+  keeps its complete rows with the same seed and columns, runs only the missing indices, and finally rewrites the file (atomically) in
   index order, so it equals an uninterrupted run's file byte for byte.
 
 The pieces a second engine needs are public: :class:`RunJob` (flies one run or a chunk
@@ -42,7 +42,9 @@ from rocketsim.errors import InputError
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import FlightResult, PreparedMission, fly
 from rocketsim.monte.uncertainty import RunDraw, UncertaintyModel, draw_run
-from rocketsim.monte.runsfile import OrderedWriter, csv_line, open_for_append, read_runs, rewrite_in_order
+from rocketsim.monte.runsfile import (  # csv_line and read_runs: public names kept here (see __all__)
+    OrderedWriter, csv_line, open_for_append, read_runs, rewrite_in_order, scan_runs,
+)
 from rocketsim.monte.wind import profile
 
 __all__ = ["COMMON_COLUMNS", "LEG_COLUMNS", "MonteRuns", "Progress", "RunJob", "StreamedRuns", "columns_for",
@@ -86,7 +88,9 @@ class Progress:
 
 @dataclass(frozen=True, eq=False)
 class MonteRuns:
-    """The finished runs: ``rows[i]`` is run i's CSV fields (text, in :attr:`columns` order)."""
+    """Runs held in memory: ``rows[i]`` is run i's CSV fields (text, in :attr:`columns`
+    order). The runners return :class:`StreamedRuns`; this form stays for callers that
+    build a few runs themselves (the statistics take either)."""
 
     columns: tuple[str, ...]
     legs: tuple[str, ...]
@@ -136,6 +140,16 @@ class StreamedRuns:
             reader = csv.reader(f)
             next(reader, None)
             yield from reader
+
+    def column(self, name: str) -> np.ndarray:
+        """One column over the runs in index order, as floats (empty → NaN); n floats in memory."""
+        j = self.columns.index(name)
+        return np.fromiter((float(r[j]) if r[j] != "" else math.nan for r in self.iter_rows()), dtype=float, count=self.n)
+
+    def ok(self) -> np.ndarray:
+        """Boolean mask (index order) of the runs that flew to the ground."""
+        j = self.columns.index("status")
+        return np.fromiter((r[j] == "ok" for r in self.iter_rows()), dtype=bool, count=self.n)
 
 
 def _num(value: float | None) -> str:
@@ -342,41 +356,39 @@ def run_monte_carlo(
     resume: bool = False,
     chunk_size: int | None = None,
     progress: Callable[[Progress], None] | None = None,
-) -> MonteRuns:
+) -> StreamedRuns:
     """Fly runs 0…n−1 (run 0 nominal), writing ``runs_csv`` as they finish.
 
     ``jobs`` processes (default all cores; 1 = in this process). ``progress`` is called
     after every chunk; an exception it raises stops the runs like Ctrl-C does (finished
-    rows kept) and propagates. Returns every row, including any read back on resume.
+    rows kept) and propagates. Returns the runs as :class:`StreamedRuns`: the rows stay in
+    ``runs_csv`` (those read back on resume included), so memory is bounded at any n.
     """
     if n < 1:
         raise InputError.single(prepared.mission.source_label, "monte.n", f"must be >= 1, got {n}")
     path = Path(runs_csv)
     legs = leg_names(prepared)
     columns = columns_for(legs)
-    done: dict[int, list[str]] = {}
-    if resume:
-        _, done = read_runs(path, columns, seed, n)
+    done, failed, end = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0, 0)
+    resumed = int(done.sum())
     jobs = max(1, jobs or default_jobs())
     if "fork" not in mp.get_all_start_methods():
         jobs = 1  # without fork the workers could not inherit the prepared mission
     nominal = fly(prepared, ballistic_failure=ballistic_failure)  # also loads the kernel before forking
     job = RunJob(prepared, model, seed, legs, ballistic_failure)
-    todo = [i for i in range(n) if i not in done]
+    todo = np.flatnonzero(~done).tolist()
     chunks = _chunks(todo, jobs, chunk_size)
-    resumed = len(done)
-    failed = sum(1 for r in done.values() if r[2] != "ok")
+    finished = resumed
     start = time.perf_counter()
-    rows = dict(done)
-    with open_for_append(path, columns, appending=bool(resume and done)) as handle:
+    with open_for_append(path, columns, appending=resumed > 0, end=end) as handle:
         writer = OrderedWriter(handle, todo)
         pool = _SerialPool(job, chunks) if jobs == 1 or len(chunks) == 1 else _ForkPool(job, chunks, min(jobs, len(chunks)))
 
         def write(batch: Batch) -> None:
-            nonlocal failed
+            nonlocal failed, finished
             for index, row in batch:
                 writer.add(index, [row])
-                rows[index] = row
+                finished += 1
                 failed += row[2] != "ok"
 
         batches = pool.batches()
@@ -384,7 +396,7 @@ def run_monte_carlo(
             for batch in batches:
                 write(batch)
                 if progress is not None:
-                    progress(Progress(len(rows), n, failed, resumed, time.perf_counter() - start))
+                    progress(Progress(finished, n, failed, resumed, time.perf_counter() - start))
         except BaseException:
             for batch in pool.stop():  # runs finished but not yet read: on disk too
                 write(batch)
@@ -393,6 +405,6 @@ def run_monte_carlo(
         finally:
             batches.close()
             pool.stop()
-    if resume and done:  # restore index order: the same bytes as an uninterrupted run
+    if resumed:  # restore index order: the same bytes as an uninterrupted run
         rewrite_in_order(path, columns, seed, n)
-    return MonteRuns(columns, legs, rows, seed, nominal, resumed)
+    return StreamedRuns(columns, legs, n, seed, nominal, path, resumed, failed)

@@ -75,8 +75,8 @@ def test_resume_refuses_another_seed(prepared, model, tmp_path):
 
 def test_zero_uncertainty_every_run_is_nominal(prepared, tmp_path):
     runs = run_monte_carlo(prepared, zero_model(), n=6, seed=3, runs_csv=tmp_path / "z.csv", jobs=2, chunk_size=2)
-    first = runs.rows[0][2:]
-    assert all(runs.rows[i][2:] == first for i in range(6))
+    rows = list(runs.iter_rows())
+    assert len(rows) == 6 and all(r[2:] == rows[0][2:] for r in rows)
     land = runs.nominal.legs[0].events[-1].position
     assert runs.column("landing_x_m")[0] == float(land[0])
 
@@ -92,7 +92,7 @@ def test_failures_are_recorded_and_do_not_stop_the_others(prepared, model, tmp_p
     monkeypatch.setattr(runner_mod, "fly", fragile)
     runs = run_monte_carlo(prepared, model, n=20, seed=8, runs_csv=tmp_path / "f.csv", jobs=2, chunk_size=3)
     ok = runs.ok()
-    assert len(runs.rows) == 20 and ok[0] and 0 < (~ok).sum() < 20
+    assert runs.n == len(ok) == 20 and ok[0] and 0 < (~ok).sum() < 20 and runs.failed == (~ok).sum()
     summary = monte_summary(runs, "fragile")
     assert summary["n_failed"] == (~ok).sum()
     assert all("injected" in f["reason"] for f in summary["failures"])
@@ -166,3 +166,19 @@ def test_a_raising_progress_callback_keeps_every_finished_run_and_stops_the_work
     on_disk = {int(line.split(",")[0]) for line in path.read_text().splitlines()[1:]}
     assert finished <= on_disk
     assert len(on_disk) > calls[-1]  # rows still in the queue when the callback raised were written too
+
+
+def test_the_local_runner_keeps_the_rows_on_disk_not_in_memory(prepared, model, tmp_path, monkeypatch):
+    from rocketsim.monte.runner import StreamedRuns
+
+    path = tmp_path / "r.csv"
+    runs = run_monte_carlo(prepared, model, n=5, seed=3, runs_csv=path, jobs=1)
+    assert isinstance(runs, StreamedRuns) and runs.runs_csv == path and not hasattr(runs, "rows")
+    assert [",".join(r) for r in runs.iter_rows()] == path.read_text().splitlines()[1:]
+
+    def no_bulk_read(*args, **kwargs):
+        raise AssertionError("resume read every row into memory")
+
+    monkeypatch.setattr(runner_mod, "read_runs", no_bulk_read)
+    resumed = run_monte_carlo(prepared, model, n=8, seed=3, runs_csv=path, jobs=1, resume=True)
+    assert (resumed.n, resumed.resumed, resumed.failed) == (8, 5, 0) and len(resumed.column("apogee_alt_m")) == 8
