@@ -2,7 +2,9 @@
 
 Writes ``runs.csv`` as runs finish, then ``summary.json``, ``trajectory.png``,
 ``landing.png``, ``apogee.png`` and ``landing.kml`` (site with latitude/longitude).
-Ctrl-C stops the runs, keeps every finished row and exits 130; ``--resume`` continues.
+Ctrl-C stops the runs, keeps every finished row and exits 130; ``--resume`` continues
+(and exits 2 naming the setting when the model, flags or mission differ from the ones
+recorded in ``.runs.json`` beside runs.csv).
 
 ``--scheduler tcp://HOST:8786`` (or ``local[:N]``) flies the runs on a Dask cluster
 (issue 9; :mod:`rocketsim.monte.cluster`, imported only then): the same runs.csv and

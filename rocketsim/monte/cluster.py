@@ -23,7 +23,8 @@ size or chunk size (run i's numbers depend only on (seed, i)).
   are re-run by the scheduler (``retries``); if the scheduler connection drops, or a
   chunk keeps failing, or the caller interrupts, every finished chunk (buffered ones
   too) is on disk and :class:`ClusterError` (or the interruption) propagates;
-  ``resume=True`` then flies only the missing runs and rewrites the file in index order.
+  ``resume=True`` then flies only the missing runs and rewrites the file in index order
+  (after checking the run's settings against its sidecar, :mod:`rocketsim.monte.runmeta`).
 * Dask is imported only here, when this runner is used.
 """
 
@@ -44,6 +45,7 @@ import numpy as np
 from rocketsim.errors import InputError, RocketsimError
 from rocketsim.flight.fly import PreparedMission, fly
 from rocketsim.monte.runner import Progress, RunJob, StreamedRuns, columns_for, leg_names
+from rocketsim.monte.runmeta import run_settings, start_run
 from rocketsim.monte.runsfile import OrderedWriter, open_for_append, rewrite_in_order, scan_runs
 from rocketsim.monte.uncertainty import UncertaintyModel
 
@@ -183,6 +185,7 @@ def run_monte_carlo_cluster(
     columns = columns_for(legs)
     done, failed, end = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0, 0)
     resumed = int(done.sum())
+    start_run(path, run_settings(prepared, model, seed=seed, n=n, ballistic_failure=ballistic_failure), resumed > 0)
     nominal = fly(prepared, ballistic_failure=ballistic_failure)
     todo = np.flatnonzero(~done)
     job = RunJob(prepared, model, seed, legs, ballistic_failure)

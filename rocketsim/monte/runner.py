@@ -13,6 +13,9 @@
   and send what they finished; those rows, the ones still in the results queue and the
   ones still buffered are written too, the workers are gone, and the exception
   propagates: every finished run is on disk.
+* Every run records its settings in a sidecar beside the file
+  (:mod:`rocketsim.monte.runmeta`); a resume with another model, flag or mission text
+  is an :class:`InputError`.
 * ``resume=True`` scans the existing file (a mask of the finished runs, not the rows),
   keeps its complete rows with the same seed and columns, runs only the missing indices, and finally rewrites the file (atomically) in
   index order, so it equals an uninterrupted run's file byte for byte.
@@ -41,6 +44,7 @@ import numpy as np
 from rocketsim.errors import InputError
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import FlightResult, PreparedMission, fly
+from rocketsim.monte.runmeta import run_settings, start_run
 from rocketsim.monte.uncertainty import RunDraw, UncertaintyModel, draw_run
 from rocketsim.monte.runsfile import (  # csv_line and read_runs: public names kept here (see __all__)
     OrderedWriter, csv_line, open_for_append, read_runs, rewrite_in_order, scan_runs,
@@ -371,6 +375,7 @@ def run_monte_carlo(
     columns = columns_for(legs)
     done, failed, end = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0, 0)
     resumed = int(done.sum())
+    start_run(path, run_settings(prepared, model, seed=seed, n=n, ballistic_failure=ballistic_failure), resumed > 0)
     jobs = max(1, jobs or default_jobs())
     if "fork" not in mp.get_all_start_methods():
         jobs = 1  # without fork the workers could not inherit the prepared mission

@@ -178,3 +178,15 @@ def test_cluster_resume_after_a_row_cut_inside_its_last_number(prepared, model, 
                                       scheduler=cluster.scheduler_address, chunk_size=3)
     assert resumed.resumed == 7
     assert part.read_text() == text
+
+
+def test_cluster_resume_refuses_another_uncertainty_model(prepared, model, cluster, tmp_path):
+    from dataclasses import replace
+
+    from rocketsim.errors import InputError
+
+    path = tmp_path / "runs.csv"
+    run_monte_carlo_cluster(prepared, model, n=4, seed=3, runs_csv=path, scheduler=cluster.scheduler_address)
+    with pytest.raises(InputError, match="cn_mult"):
+        run_monte_carlo_cluster(prepared, replace(model, cn_mult=0.5), n=6, seed=3, runs_csv=path, resume=True,
+                                scheduler=cluster.scheduler_address)
