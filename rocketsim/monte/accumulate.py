@@ -248,10 +248,3 @@ class MonteAccumulator:
         """True when the scatter plots show a random subset, not every run."""
         return self.sample_mask is not None
 
-
-def iter_csv_rows(path: str | Path) -> Iterable[list[str]]:
-    """The data rows of a runs.csv (already complete and in index order), streamed."""
-    with open(path, newline="", encoding="utf-8") as f:
-        reader = csv.reader(f)
-        next(reader, None)
-        yield from reader

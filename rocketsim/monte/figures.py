@@ -37,9 +37,7 @@ def _ellipse_look(leg: str, k: int) -> tuple[str, str]:
 
 
 def _ellipse_label(leg: str, e: Ellipse) -> str:
-    name = "95 %" if abs(e.probability - 0.95) < 1e-9 else f"{e.sigma:g}σ ({100 * e.probability:.1f} %)"
-    word = _STAGE_WORDS.get(leg, leg)
-    return f"{word} {name}".strip()
+    return f"{_STAGE_WORDS.get(leg, leg)} {e.label}".strip()
 
 
 def _path_points(result: FlightResult) -> list[np.ndarray]:

@@ -1,32 +1,31 @@
 """``landing.kml``: landing points and ellipses for Google Earth.
 
-Metres east/north of the pad become latitude/longitude on a flat local tangent plane
-through the pad: Δφ = north / R, Δλ = east / (R cos φ₀), with the mean Earth radius R.
-Over a few kilometres the error is far below the ellipse sizes (≈ d²/R: 1.6 m at 5 km).
+Metres east/north of the pad become latitude/longitude through the inverse of the
+delivery's WGS-84 tangent plane (:func:`rocketsim.deliver.geodesy.local_to_latlon`,
+points at the pad's altitude), so ``rocketsim deliver --target LAT,LON`` and the KML
+agree on where a point is.
 """
 
 from __future__ import annotations
 
-import math
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 
 import numpy as np
 
+from rocketsim.deliver.geodesy import local_to_latlon
 from rocketsim.monte.statistics import LegStatistics
 
-R_EARTH = 6_371_008.8  # m, mean Earth radius (IUGG)
 _NS = "http://www.opengis.net/kml/2.2"
 #: KML colours are aabbggrr.
 _COLOURS = {"main": "ffb47a1f", "upper": "ffb47a1f", "booster": "ff2827d6"}
 _ELLIPSE_COLOURS = ("ff2827d6", "ff2ca02c", "ff595959")
 
 
-def to_lat_lon(east_m: np.ndarray, north_m: np.ndarray, lat0: float, lon0: float) -> tuple[np.ndarray, np.ndarray]:
-    """Latitude and longitude (deg) of points east/north (m) of (lat0, lon0)."""
-    lat = lat0 + np.degrees(np.asarray(north_m, dtype=float) / R_EARTH)
-    lon = lon0 + np.degrees(np.asarray(east_m, dtype=float) / (R_EARTH * math.cos(math.radians(lat0))))
-    return lat, lon
+def to_lat_lon(east_m: np.ndarray, north_m: np.ndarray, lat0: float, lon0: float,
+               altitude_m: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Latitude and longitude (deg) of points east/north (m) of (lat0, lon0) at ``altitude_m``."""
+    return local_to_latlon(east_m, north_m, lat0, lon0, altitude_m)
 
 
 def _coords(lat: np.ndarray, lon: np.ndarray) -> str:
@@ -57,15 +56,17 @@ def _placemark(parent: ET.Element, name: str, style: str, lat: float, lon: float
     ET.SubElement(pt, "coordinates").text = f"{lon:.7f},{lat:.7f},0"
 
 
-def landing_kml(stats: Mapping[str, LegStatistics], latitude: float, longitude: float, title: str) -> str:
-    """The KML document (text): the pad, each stage's landing points, its ellipses as polygons."""
+def landing_kml(stats: Mapping[str, LegStatistics], latitude: float, longitude: float, title: str,
+                altitude_m: float = 0.0) -> str:
+    """The KML document (text): the pad, each stage's landing points, its ellipses as polygons
+    (pad at ``latitude``, ``longitude`` in degrees and ``altitude_m`` above the ellipsoid)."""
     ET.register_namespace("", _NS)
     root = ET.Element(f"{{{_NS}}}kml")
     doc = ET.SubElement(root, "Document")
     ET.SubElement(doc, "name").text = f"{title}: landing dispersion"
     ET.SubElement(doc, "description").text = (
         "Monte Carlo landing points and Mahalanobis ellipses (1σ holds 39.3 %, 2σ 86.5 % of a 2-D Gaussian, "
-        "plus the 95 % ellipse). Positions from a flat local tangent plane at the pad.")
+        "plus the 95 % ellipse). Positions from the WGS-84 local tangent plane at the pad.")
     _style(doc, "pad", icon="ff000000", scale=1.0)
     for leg, colour in _COLOURS.items():
         _style(doc, f"pt_{leg}", icon=colour)
@@ -77,15 +78,14 @@ def landing_kml(stats: Mapping[str, LegStatistics], latitude: float, longitude: 
         ET.SubElement(folder, "name").text = "landings" if leg == "main" else f"{leg} landings"
         if s.sampled:
             ET.SubElement(folder, "description").text = f"a random {len(s.landing)} of the {s.n} landings"
-        lat, lon = to_lat_lon(s.landing[:, 0], s.landing[:, 1], latitude, longitude)
+        lat, lon = to_lat_lon(s.landing[:, 0], s.landing[:, 1], latitude, longitude, altitude_m)
         for i, (a, b) in enumerate(zip(lat, lon)):
             _placemark(folder, f"{i}", f"pt_{leg}", float(a), float(b))
         for k, e in enumerate(s.ellipses):
             pts = e.points(91)
-            elat, elon = to_lat_lon(pts[:, 0], pts[:, 1], latitude, longitude)
+            elat, elon = to_lat_lon(pts[:, 0], pts[:, 1], latitude, longitude, altitude_m)
             pm = ET.SubElement(folder, "Placemark")
-            label = "95 %" if abs(e.probability - 0.95) < 1e-9 else f"{e.sigma:g}σ ({100 * e.probability:.1f} %)"
-            ET.SubElement(pm, "name").text = label if leg == "main" else f"{leg} {label}"
+            ET.SubElement(pm, "name").text = e.label if leg == "main" else f"{leg} {e.label}"
             ET.SubElement(pm, "description").text = (
                 f"semi-axes {e.semi_major_m:.0f} m × {e.semi_minor_m:.0f} m, major axis toward {e.orientation_deg:.0f}°")
             ET.SubElement(pm, "styleUrl").text = f"#ell_{min(k, 2)}"

@@ -29,9 +29,9 @@ def write_monte_outputs(runs: MonteRuns | StreamedRuns, mission: Mission, out_di
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     acc = accumulate(runs, area)
-    summary = summary_from(acc, mission.name, model)
-    written = [atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")]
     stats = statistics_from(acc)
+    summary = summary_from(acc, mission.name, model, stats)
+    written = [atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")]
     if plots:
         n_failed = summary["n_failed"]
         written.append(save_figure(trajectory_figure(runs.nominal, stats), out / "trajectory.png"))
@@ -39,5 +39,6 @@ def write_monte_outputs(runs: MonteRuns | StreamedRuns, mission: Mission, out_di
         written.append(save_figure(apogee_figure(stats, mission.name), out / "apogee.png"))
     site = mission.launch.site
     if site.latitude is not None and site.longitude is not None:
-        written.append(atomic_write_text(out / "landing.kml", landing_kml(stats, site.latitude, site.longitude, mission.name)))
+        written.append(atomic_write_text(out / "landing.kml", landing_kml(stats, site.latitude, site.longitude, mission.name,
+                                                                         site.altitude)))
     return summary, written

@@ -20,6 +20,7 @@ and ``.apogee`` hold the points the plots show (every run, or a random subset be
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -46,6 +47,13 @@ class Ellipse:
     semi_major_m: float
     semi_minor_m: float
     orientation_deg: float
+
+    @property
+    def label(self) -> str:
+        """What plots and the KML call it: ``1σ (39.3 %)``, ``2σ (86.5 %)``, ``95 %``."""
+        if abs(self.probability - 0.95) < 1e-9:
+            return "95 %"
+        return f"{self.sigma:g}σ ({100 * self.probability:.1f} %)"
 
     def points(self, count: int = 181) -> np.ndarray:
         """(count, 2) closed outline, metres east/north."""
@@ -173,21 +181,19 @@ def statistics_from(acc: MonteAccumulator) -> dict[str, LegStatistics]:
     return {leg: _leg_result(leg, a, acc.sampled) for leg, a in acc.legs_acc.items()}
 
 
-def leg_statistics(runs, leg: str) -> LegStatistics:
-    """Statistics of ``leg`` ("main", "upper", "booster") over the runs with status ok."""
-    return statistics_from(accumulate(runs))[leg]
-
-
-def summary_from(acc: MonteAccumulator, mission_name: str, model: dict[str, Any] | None = None) -> dict[str, Any]:
+def summary_from(acc: MonteAccumulator, mission_name: str, model: dict[str, Any] | None = None,
+                 stats: Mapping[str, LegStatistics] | None = None) -> dict[str, Any]:
     """``summary.json`` of a Monte Carlo (DESIGN §3) from a finished accumulator.
 
     Single stage: the keys at the top level. Staged: per stage under ``stages.upper`` and
     ``stages.booster`` (each with its ``name``), and the upper stage's figures repeated at
     the top level. With a safe area, ``exceedance`` (per stage) gives the landings outside
-    it, their fraction and its 95 % Wilson interval.
+    it, their fraction and its 95 % Wilson interval. ``stats`` is
+    :func:`statistics_from` of ``acc`` when the caller already has it.
     """
     out: dict[str, Any] = {"mission": mission_name, "n_runs": acc.n_runs, "n_failed": acc.n_failed, "seed": acc.seed}
-    stats = statistics_from(acc)
+    if stats is None:
+        stats = statistics_from(acc)
     if acc.legs == ("main",):
         out.update(stats["main"].as_dict())
     else:

@@ -50,5 +50,42 @@ def test_kml_parses_and_places_points(reference):
     assert len(root.findall(".//k:Polygon", ns)) == 3
     assert len(root.findall(".//k:Point", ns)) == 4  # pad + 3 landings
     lat, lon = to_lat_lon(np.array([0.0]), np.array([1000.0]), 52.175, 0.043)
-    assert lat[0] - 52.175 == pytest.approx(1000.0 / 6_371_008.8 * 180 / math.pi)
-    assert lon[0] == 0.043
+    # 1 km north: Δφ = d / M, the WGS-84 meridian radius of curvature M = a(1 − e²)/(1 − e² sin²φ)^1.5
+    a, f = 6378137.0, 1 / 298.257223563
+    e2 = f * (2 - f)
+    m = a * (1 - e2) / (1 - e2 * math.sin(math.radians(52.175)) ** 2) ** 1.5
+    assert lat[0] - 52.175 == pytest.approx(1000.0 / m * 180 / math.pi, rel=1e-6)
+    assert lon[0] == pytest.approx(0.043, abs=1e-12)
+
+
+def test_ellipse_label_names_the_sigma_and_probability():
+    one, two, p95 = ellipses(np.zeros(2), np.diag([4.0, 1.0]))
+    assert (one.label, two.label, p95.label) == ("1σ (39.3 %)", "2σ (86.5 %)", "95 %")
+
+
+def test_kml_positions_invert_the_wgs84_tangent_plane_of_delivery():
+    from rocketsim.deliver.geodesy import latlon_to_local
+
+    east = np.array([0.0, 1000.0, -2500.0, 4000.0])
+    north = np.array([0.0, -3000.0, 1500.0, 4000.0])
+    lat, lon = to_lat_lon(east, north, 52.175, 0.043, 120.0)
+    back = np.array([latlon_to_local(a, b, 52.175, 0.043, 120.0) for a, b in zip(lat, lon)])
+    assert back == pytest.approx(np.column_stack([east, north]), abs=1e-4)
+
+
+def test_write_monte_outputs_computes_the_statistics_once(repo, tmp_path, monkeypatch):
+    import rocketsim.monte.statistics as st
+    from rocketsim.flight.fly import prepare
+    from rocketsim.mission.loader import load_mission
+    from rocketsim.monte.report import write_monte_outputs
+    from rocketsim.monte.runner import run_monte_carlo
+    from rocketsim.monte.uncertainty import uncertainty_model
+
+    mission = load_mission(repo / "missions" / "clv2s1_k660.toml")
+    prepared = prepare(mission)
+    runs = run_monte_carlo(prepared, uncertainty_model(mission), n=4, seed=1, runs_csv=tmp_path / "r.csv", jobs=1)
+    calls = []
+    real = st._leg_result
+    monkeypatch.setattr(st, "_leg_result", lambda *a, **k: calls.append(a[0]) or real(*a, **k))
+    summary, _ = write_monte_outputs(runs, mission, tmp_path, plots=False)
+    assert calls == ["main"] and summary["n_runs"] == 4
