@@ -37,6 +37,7 @@ import time
 import uuid
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -155,6 +156,63 @@ def _cancel_quietly(client, futures) -> None:
         pass
 
 
+@dataclass
+class _Tally:
+    """Runs finished and failed so far (those read back on resume included)."""
+
+    n: int
+    resumed: int
+    failed: int
+    finished: int = 0
+    start: float = field(default_factory=time.perf_counter)
+
+    def __post_init__(self) -> None:
+        self.finished = self.resumed
+
+    def add(self, rows: list[list[str]]) -> None:
+        self.finished += len(rows)
+        self.failed += sum(r[2] != "ok" for r in rows)
+
+    def progress(self) -> Progress:
+        return Progress(self.finished, self.n, self.failed, self.resumed, time.perf_counter() - self.start)
+
+
+def _open_window(client, job: RunJob, todo: np.ndarray, size: int, max_in_flight: int | None) -> _Window:
+    """Ship the job to the cluster once (a task every chunk depends on) and an empty window."""
+    distributed = import_distributed()
+    threads = sum(client.nthreads().values()) or 1
+    limit = max_in_flight or max(8, 4 * threads)
+    job_ref = client.submit(_job, job, key=f"rocketsim-monte-job-{uuid.uuid4().hex[:12]}", pure=False, retries=RETRIES)
+    return _Window(client, job_ref, todo, size, limit, distributed.as_completed())
+
+
+def _write_as_completed(client, window: _Window, writer: OrderedWriter, tally: _Tally, path: Path,
+                        progress: Callable[[Progress], None] | None) -> None:
+    """Submit the chunks (never more than the window ahead) and write each as it completes,
+    in chunk order. On any failure or interruption the buffered chunks are written too,
+    the chunks still running are cancelled, and the exception (a task or connection
+    failure as :class:`ClusterError`) propagates."""
+    try:
+        window.fill(0)
+        for future in window.pending:
+            k, _ = window.live.pop(future.key)
+            try:
+                rows = future.result()
+            except Exception as exc:  # noqa: BLE001 - any task or connection failure
+                raise ClusterError(f"the Dask cluster failed after {tally.finished} of {tally.n} runs "
+                                   f"({type(exc).__name__}: {exc}); the finished runs are in {path}") from exc
+            future.release()
+            writer.add(k, rows)
+            tally.add(rows)
+            if progress is not None:
+                progress(tally.progress())
+            window.fill(writer.written)
+    except BaseException:
+        writer.drain()
+        _cancel_quietly(client, [f for _, f in window.live.values()])
+        raise
+
+
 def run_monte_carlo_cluster(
     prepared: PreparedMission,
     model: UncertaintyModel,
@@ -187,41 +245,12 @@ def run_monte_carlo_cluster(
     resumed = int(done.sum())
     start_run(path, run_settings(prepared, model, seed=seed, n=n, ballistic_failure=ballistic_failure), resumed > 0)
     nominal = fly(prepared, ballistic_failure=ballistic_failure)
-    todo = np.flatnonzero(~done)
     job = RunJob(prepared, model, seed, legs, ballistic_failure)
-    size = chunk_size or DEFAULT_CHUNK
-    finished = resumed
-    start = time.perf_counter()
+    tally = _Tally(n, resumed, failed)
     with connect(scheduler) as client:
-        distributed = import_distributed()
-        threads = sum(client.nthreads().values()) or 1
-        limit = max_in_flight or max(8, 4 * threads)
-        job_ref = client.submit(_job, job, key=f"rocketsim-monte-job-{uuid.uuid4().hex[:12]}", pure=False, retries=RETRIES)
-        pending = distributed.as_completed()
-        window = _Window(client, job_ref, todo, size, limit, pending)
-        with open_for_append(path, columns, appending=resume and resumed > 0, end=end) as handle:
-            writer = OrderedWriter(handle, range(window.count))
-            try:
-                window.fill(0)
-                for future in pending:
-                    k, _ = window.live.pop(future.key)
-                    try:
-                        rows = future.result()
-                    except Exception as exc:  # noqa: BLE001 - any task or connection failure
-                        raise ClusterError(f"the Dask cluster failed after {finished} of {n} runs "
-                                           f"({type(exc).__name__}: {exc}); the finished runs are in {path}") from exc
-                    future.release()
-                    writer.add(k, rows)
-                    finished += len(rows)
-                    failed += sum(r[2] != "ok" for r in rows)
-                    if progress is not None:
-                        progress(Progress(finished, n, failed, resumed, time.perf_counter() - start))
-                    window.fill(writer.written)
-            except BaseException:
-                writer.drain()
-                _cancel_quietly(client, [f for _, f in window.live.values()])
-                raise
+        window = _open_window(client, job, np.flatnonzero(~done), chunk_size or DEFAULT_CHUNK, max_in_flight)
+        with open_for_append(path, columns, appending=resumed > 0, end=end) as handle:
+            _write_as_completed(client, window, OrderedWriter(handle, range(window.count)), tally, path, progress)
     if resumed:
         rewrite_in_order(path, columns, seed, n)
-    return StreamedRuns(columns, legs, n, seed, nominal, path, resumed, failed)
-
+    return StreamedRuns(columns, legs, n, seed, nominal, path, resumed, tally.failed)
