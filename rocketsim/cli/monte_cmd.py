@@ -27,7 +27,7 @@ from rich.table import Table
 
 from rocketsim.cli.common import (
     note_first_compile,
-    DEFAULT_MISSION, EXIT_INTERRUPTED, console, error_console, fail, guarded, is_terminal, output_dir,
+    DEFAULT_MISSION, EXIT_INTERRUPTED, EXIT_SIMULATION, console, error_console, fail, guarded, is_terminal, output_dir,
 )
 
 
@@ -195,14 +195,19 @@ def monte(
         summary, written = write_monte_outputs(runs, loaded, folder, model.as_dict(), area=area)
     if as_json:
         console.print_json(json.dumps(summary))
-        return
-    if quiet:
-        return
-    title = f"{loaded.name}: {summary['n_runs']} runs, {summary['n_failed']} failed, seed {run_seed} ({elapsed:.1f} s)"
-    console.print(_results_table(summary, title))
-    for failure in summary["failures"][:5]:
-        error_console.print(f"run {failure['index']} failed: {failure['reason']}", markup=False)
-    console.print(f"wrote {runs_csv} and {', '.join(p.name for p in written)} in {folder}", markup=False, soft_wrap=True)
+    elif not quiet:
+        title = f"{loaded.name}: {summary['n_runs']} runs, {summary['n_failed']} failed, seed {run_seed} ({elapsed:.1f} s)"
+        console.print(_results_table(summary, title))
+        for failure in summary["failures"][:5]:
+            error_console.print(f"run {failure['index']} failed: {failure['reason']}", markup=False)
+        console.print(f"wrote {runs_csv} and {', '.join(p.name for p in written)} in {folder}", markup=False,
+                      soft_wrap=True)
+    nominal = next((f for f in summary["failures"] if f["index"] == 0), None)
+    if nominal is not None or (summary["n_runs"] and summary["n_failed"] == summary["n_runs"]):
+        # The unperturbed flight itself fails (or every run does): the statistics describe
+        # nothing a range can use, so a script must not read this as success.
+        reason = nominal["reason"] if nominal is not None else "every run failed"
+        raise fail(EXIT_SIMULATION, f"simulation failed: the nominal flight (run 0) failed: {reason}")
 
 
 def _cluster_runs(prepared, model, count, run_seed, runs_csv, scheduler, ballistic_failure, resume, chunk_size, reporter):

@@ -69,3 +69,16 @@ def test_staged_mission_reports_both_stages(repo, tmp_path):
         assert stage["landing"]["mean_x_m"] is not None and len(stage["ellipses"]) == 3
     header = (tmp_path / "runs.csv").read_text().splitlines()[0]
     assert "upper_landing_x_m" in header and "booster_landing_x_m" in header
+
+
+def test_a_failing_nominal_flight_is_exit_3_with_the_files_written(repo, tmp_path):
+    # 120 kg of ballast: ~1230 N of weight against the K660's 1079 N peak thrust, so the
+    # nominal run (and every other) never leaves the rail; the statistics mean nothing.
+    text = (repo / "missions" / "clv2s1_k660.toml").read_text().replace(
+        '{ type = "point_mass", mass = 1.0,', '{ type = "point_mass", mass = 120.0,')
+    mission = tmp_path / "heavy.toml"
+    mission.write_text(text)
+    res = _monte(str(mission), "-n", "3", "--seed", "1", "--jobs", "1", "-o", str(tmp_path / "out"))
+    assert res.exit_code == 3, res.output
+    assert "nominal flight (run 0) failed" in res.output and "rail" in res.output
+    assert (tmp_path / "out" / "runs.csv").exists()
