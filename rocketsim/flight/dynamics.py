@@ -42,7 +42,7 @@ import numpy as np
 from numba import njit
 
 from rocketsim.aero.compressibility import drag_compressibility, normal_force_compressibility
-from rocketsim.flight.tables import atmosphere_at, bilinear, interp_column, segment
+from rocketsim.flight.tables import atmosphere_at, interp_column, segment, zero_and_alpha
 from rocketsim.flight.layout import (  # noqa: F401  (re-exported for the kernel's readers)
     P_AREF,
     P_LREF,
@@ -121,9 +121,8 @@ def drag_coefficients(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, a
         return cd, cd
     log_re = math.log10(max(reynolds, 1.0))
     k = drag_compressibility(mach) * p[P_CD_MULT]
-    folded = min(alpha, math.pi - alpha)
-    cd0 = bilinear(drag_alpha, drag_logre, drag_cd, 0.0, log_re) * k
-    return cd0, bilinear(drag_alpha, drag_logre, drag_cd, folded, log_re) * k
+    cd0, cd = zero_and_alpha(drag_alpha, drag_logre, drag_cd, min(alpha, math.pi - alpha), log_re)
+    return cd0 * k, cd * k
 
 
 @njit(cache=True, inline="always")

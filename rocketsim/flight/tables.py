@@ -81,17 +81,17 @@ def _bracket(axis: np.ndarray, x: float) -> tuple:
 
 
 @njit(cache=True)
-def bilinear(x_axis: np.ndarray, y_axis: np.ndarray, grid: np.ndarray, x: float, y: float) -> float:
-    """Bilinear interpolation of ``grid[i, j]`` over (x_axis[i], y_axis[j]), clamped at the edges."""
-    if x_axis.shape[0] == 1 and y_axis.shape[0] == 1:
-        return grid[0, 0]
-    i, u = _bracket(x_axis, x) if x_axis.shape[0] > 1 else (0, 0.0)
-    j, v = _bracket(y_axis, y) if y_axis.shape[0] > 1 else (0, 0.0)
-    i1 = i + 1 if x_axis.shape[0] > 1 else i
-    j1 = j + 1 if y_axis.shape[0] > 1 else j
-    return (
-        (1.0 - u) * (1.0 - v) * grid[i, j]
-        + u * (1.0 - v) * grid[i1, j]
-        + (1.0 - u) * v * grid[i, j1]
-        + u * v * grid[i1, j1]
-    )
+def zero_and_alpha(x_axis: np.ndarray, y_axis: np.ndarray, grid: np.ndarray, x: float, y: float) -> tuple:
+    """(grid at (x_axis[0], y), grid at (x, y)): the drag table's zero-α and α values at
+    one Reynolds number, sharing the Reynolds search (bilinear, clamped at the edges)."""
+    if y_axis.shape[0] > 1:
+        j, v = _bracket(y_axis, y)
+        j1 = j + 1
+    else:
+        j, v, j1 = 0, 0.0, 0
+    first = (1.0 - v) * grid[0, j] + v * grid[0, j1]
+    if x_axis.shape[0] == 1:
+        return first, first
+    i, u = _bracket(x_axis, x)
+    at_x = (1.0 - u) * ((1.0 - v) * grid[i, j] + v * grid[i, j1]) + u * ((1.0 - v) * grid[i + 1, j] + v * grid[i + 1, j1])
+    return first, at_x
