@@ -10,7 +10,6 @@ written like ``rocketsim fly`` does, with ``declination_deg``, ``bearing_deg``,
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Any, Optional
@@ -92,27 +91,11 @@ def delivery_keys(result) -> dict[str, Any]:
 
 def write_outputs(result, folder: Path, target: tuple[float, float]) -> Path:
     """The ``fly`` outputs of the final flight plus the delivery keys in summary.json."""
-    from rocketsim.flight.summary import flight_summary
-    from rocketsim.output.atomic import atomic_write_text
+    from rocketsim.output.flight_files import write_flight_outputs
 
-    summary_path = folder / "summary.json"
-    try:
-        from rocketsim.output.flight_files import write_flight_outputs
-    except ModuleNotFoundError as exc:  # the writers are still being written: summary.json only
-        if exc.name != "rocketsim.output.flight_files":
-            raise
-        summary: dict[str, Any] = flight_summary(result.flight)
-    else:
-        write_flight_outputs(result.flight, folder, target=target)
-        if summary_path.is_file():  # keep what the fly writer put there, add the delivery keys
-            summary = json.loads(summary_path.read_text(encoding="utf-8"))
-        else:
-            summary = flight_summary(result.flight)
-    summary.update(delivery_keys(result))
-    summary["target"] = {"x_m": round(target[0], 3), "y_m": round(target[1], 3)}
-    folder.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(summary_path, json.dumps(summary, indent=2) + "\n")
-    return summary_path
+    extra = {**delivery_keys(result), "target": {"x_m": round(target[0], 3), "y_m": round(target[1], 3)}}
+    write_flight_outputs(result.flight, folder, target=target, summary_extra=extra)
+    return folder / "summary.json"
 
 
 def deliver(

@@ -61,7 +61,6 @@ from rocketsim.flight.layout import (  # noqa: F401  (re-exported for the kernel
     P_CD_CONST,
     P_G0,
     P_R_EARTH,
-    P_PARA_TIME0,
     P_MASS,
     N_PARAMS,
     D_AXIS,

@@ -60,7 +60,7 @@ def _rhs(kind, t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, ma
 
 
 @njit(cache=True)
-def _event_value(kind, value, t, y, p, mass):
+def _event_value(kind, value, t, y, p):
     if kind == 0:
         return y[2] - value
     if kind == 1:
@@ -101,7 +101,7 @@ def _locate(kind, value, t0, h, g0, g1, r1, r2, r3, r4, r5, p, ybuf):
         if not (a < c < b):
             c = 0.5 * (a + b)
         _dense(c, r1, r2, r3, r4, r5, ybuf)
-        fc = _event_value(kind, value, t0 + c * h, ybuf, p, 1.0)
+        fc = _event_value(kind, value, t0 + c * h, ybuf, p)
         if fc == 0.0 or (b - a) * abs(h) < 1e-12:
             return c
         if (fc > 0.0) == (fb > 0.0):
@@ -143,7 +143,7 @@ def integrate(kind, t0, y0, t_end, h0, rtol, atol, h_max, events, stops, p, time
     n_events = events.shape[0]
     g_old = np.empty(n_events)
     for e in range(n_events):
-        g_old[e] = _event_value(int(events[e, 0]), events[e, 1], t, y, p, 1.0)
+        g_old[e] = _event_value(int(events[e, 0]), events[e, 1], t, y, p)
     _rhs(kind, t, y, k1, diag, p, timetable, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, atmos, canopies)
     h = min(h0, h_max)
     steps = 0
@@ -211,7 +211,7 @@ def integrate(kind, t0, y0, t_end, h0, rtol, atol, h_max, events, stops, p, time
         first_theta = 2.0
         first_event = -1
         for e in range(n_events):
-            g_new = _event_value(int(events[e, 0]), events[e, 1], t + h, ynew, p, 1.0)
+            g_new = _event_value(int(events[e, 0]), events[e, 1], t + h, ynew, p)
             if _crossed(g_old[e], g_new, int(events[e, 2])):
                 theta = _locate(int(events[e, 0]), events[e, 1], t, h, g_old[e], g_new, r1, r2, r3, r4, r5, p, ybuf)
                 if theta < first_theta:

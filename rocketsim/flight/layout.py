@@ -23,7 +23,6 @@ P_CD_MULT = 17      # drag multiplier
 P_CD_CONST = 18     # constant Cd for mode 1
 P_G0 = 19           # gravity at mean sea level, m/s²
 P_R_EARTH = 20      # Earth radius for g(h), m
-P_PARA_TIME0 = 21   # (3-DOF) unused in 6-DOF
 P_MASS = 22         # (3-DOF) stage mass, kg
 N_PARAMS = 24
 

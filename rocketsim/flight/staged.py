@@ -24,15 +24,9 @@ from rocketsim.rocket.configuration import Configuration
 from rocketsim.rocket.staging import booster_front
 
 
-def _inertia_at(config: Configuration, t: float) -> np.ndarray:
-    tt = config.timetable
-    tau = t - config.ignition_time
-    return np.array([np.interp(tau, tt.time_s, tt.ixx), np.interp(tau, tt.time_s, tt.iyy), np.interp(tau, tt.time_s, tt.izz)])
-
-
-def _cg_at(config: Configuration, t: float) -> float:
-    tt = config.timetable
-    return float(np.interp(t - config.ignition_time, tt.time_s, tt.cg_m))
+def _row(config: Configuration, t: float) -> np.ndarray:
+    """The configuration's INTAB1 row at flight time t (its own motor clock)."""
+    return config.timetable.at(t - config.ignition_time)
 
 
 def separate(combined: Configuration, stage: Configuration, stage_offset: float, t: float, y: np.ndarray) -> np.ndarray:
@@ -43,16 +37,15 @@ def separate(combined: Configuration, stage: Configuration, stage_offset: float,
     """
     r = quaternion_to_matrix(y[3:7])
     axis = r[:, 2]
-    m_c = mass_at(combined, t)
-    u = y[7:10] / m_c
-    omega = r @ ((r.T @ y[10:13]) / _inertia_at(combined, t))
+    stack, own = _row(combined, t), _row(stage, t)  # columns: t, T, m, Ixx, Iyy, Izz, …, cg
+    u = y[7:10] / stack[2]
+    omega = r @ ((r.T @ y[10:13]) / stack[3:6])
     # The body axis points to the nose: a CG further aft (larger x) is further down the axis.
-    offset = (_cg_at(combined, t) - (_cg_at(stage, t) + stage_offset)) * axis
-    m_s = mass_at(stage, t)
+    offset = (stack[9] - (own[9] + stage_offset)) * axis
     out = y.copy()
     out[0:3] = y[0:3] + offset
-    out[7:10] = m_s * (u + np.cross(omega, offset))
-    out[10:13] = r @ (_inertia_at(stage, t) * (r.T @ omega))
+    out[7:10] = own[2] * (u + np.cross(omega, offset))
+    out[10:13] = r @ (own[3:6] * (r.T @ omega))
     return out
 
 

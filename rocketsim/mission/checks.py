@@ -12,6 +12,7 @@ from __future__ import annotations
 from rocketsim.errors import Problem
 from rocketsim.mission import schema as s
 from rocketsim.mission.model import Stage
+from rocketsim.rocket import geometry
 from rocketsim.rocket import parts as p
 
 #: Slack for positions typed to the millimetre (m).
@@ -19,13 +20,11 @@ _TOLERANCE_M = 2e-3
 
 
 def _body_extent(parts: tuple[p.Part, ...]) -> tuple[float, float]:
-    """Foremost and aftmost axial positions (m) of the outer body: surface parts only."""
-    front, back = float("inf"), float("-inf")
-    for q in parts:
-        if isinstance(q, (p.Nose, p.Tube, p.Cylinder, p.ConeTransition)) and getattr(q, "surface", True):
-            front = min(front, q.position)
-            back = max(back, q.position + q.length)
-    return front, back
+    """Foremost and aftmost axial positions (m) of the outer body (surface parts only);
+    (inf, -inf) when the parts have no outer body at all."""
+    if not geometry.body_parts(parts):
+        return float("inf"), float("-inf")
+    return geometry.body_front(parts), geometry.body_end(parts)
 
 
 def physics_problems(stages: list[Stage], m: s.MissionSchema, source: str) -> list[Problem]:

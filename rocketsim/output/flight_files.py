@@ -24,9 +24,10 @@ STAGED_DESCENTS = ("booster", "upper")
 FIGURE_DPI = 150
 
 
-def summary_json(result) -> str:
-    """``summary.json`` text: :func:`~rocketsim.flight.summary.flight_summary`, indented."""
-    return json.dumps(flight_summary(result), indent=2) + "\n"
+def summary_json(result, extra: dict | None = None) -> str:
+    """``summary.json`` text: :func:`~rocketsim.flight.summary.flight_summary` plus the
+    ``extra`` keys a command adds (delivery's setting), indented."""
+    return json.dumps({**flight_summary(result), **(extra or {})}, indent=2) + "\n"
 
 
 def _planned(result) -> list[tuple[str, str, object]]:
@@ -61,11 +62,12 @@ PlotWriter = Callable[..., Path]
 
 def write_flight_outputs(result, out_dir: str | os.PathLike[str],
                          target: tuple[float, float] | None = None,
-                         plot_writer: PlotWriter = write_trajectory_png) -> list[Path]:
+                         plot_writer: PlotWriter = write_trajectory_png,
+                         summary_extra: dict | None = None) -> list[Path]:
     """Write the flight's files into ``out_dir`` (created, parents too) and return their
     paths in writing order. ``target`` (east, north in m) is marked on the plot;
     ``plot_writer`` draws ``trajectory.png`` (the CLI passes one that renders in a helper
-    process).
+    process); ``summary_extra`` keys are added to ``summary.json``.
 
     Each file is written atomically, so an interruption leaves every file either complete
     or absent (or at its previous content).
@@ -76,6 +78,6 @@ def write_flight_outputs(result, out_dir: str | os.PathLike[str],
     for name, kind, leg in _planned(result):
         headers, array = _TABLES[kind](leg)
         written.append(write_csv(folder / name, headers, array))
-    written.append(atomic_write_text(folder / "summary.json", summary_json(result)))
+    written.append(atomic_write_text(folder / "summary.json", summary_json(result, summary_extra)))
     written.append(plot_writer(result, folder / "trajectory.png", target))
     return written
