@@ -23,18 +23,26 @@ def _r(x: float, digits: int = 4) -> float | None:
     return float(round(x, digits)) if math.isfinite(x) else None
 
 
-def _peaks(legs: list[Leg]) -> dict[str, float]:
+def _leg_peaks(leg: Leg) -> tuple[float, float, float]:
+    """Largest speed (m/s), Mach number and acceleration (m/s²) over a leg's 6-DOF flight."""
     speed = mach = accel = 0.0
+    for seg in leg.segments:
+        if seg.kind != 6:
+            continue
+        _, diag = seg.diagnostics()
+        speed = max(speed, float(np.max(np.linalg.norm(diag[:, d.D_VEL : d.D_VEL + 3], axis=1))))
+        mach = max(mach, float(np.max(diag[:, d.D_MACH])))
+        accel = max(accel, float(np.max(np.linalg.norm(diag[:, d.D_ACC : d.D_ACC + 3], axis=1))))
+    return speed, mach, accel
+
+
+def _peaks(legs: list[Leg], cache: dict[int, tuple[float, float, float]]) -> dict[str, float]:
+    # ``cache`` by leg identity: a staged summary shares the stacked leg between its paths.
     for leg in legs:
-        for seg in leg.segments:
-            if seg.kind != 6:
-                continue
-            _, diag = seg.diagnostics()
-            v = diag[:, d.D_VEL : d.D_VEL + 3]
-            a = diag[:, d.D_ACC : d.D_ACC + 3]
-            speed = max(speed, float(np.max(np.linalg.norm(v, axis=1))))
-            mach = max(mach, float(np.max(diag[:, d.D_MACH])))
-            accel = max(accel, float(np.max(np.linalg.norm(a, axis=1))))
+        if id(leg) not in cache:
+            cache[id(leg)] = _leg_peaks(leg)
+    per_leg = [cache[id(leg)] for leg in legs]
+    speed, mach, accel = (max(values) for values in zip(*per_leg))
     return {"max_speed_mps": _r(speed, 3), "max_mach": _r(mach, 4), "max_acceleration_mps2": _r(accel, 3)}
 
 
@@ -47,7 +55,8 @@ def _descent_rates(leg: Leg) -> dict[str, float]:
     return rates
 
 
-def path_summary(name: str, legs: list[Leg], site_altitude: float, ballistic_failure: bool) -> dict[str, Any]:
+def path_summary(name: str, legs: list[Leg], site_altitude: float, ballistic_failure: bool,
+                 peaks_cache: dict | None = None) -> dict[str, Any]:
     """Per-flight keys for the path flown through ``legs`` in order (e.g. combined → upper)."""
     events = [e for leg in legs for e in leg.events]
 
@@ -78,7 +87,7 @@ def path_summary(name: str, legs: list[Leg], site_altitude: float, ballistic_fai
     rail = first(EventKind.RAIL_EXIT)
     if rail is not None:
         out["rail_exit"] = {"time_s": _r(rail.time_s, 4), "speed_mps": _r(float(np.linalg.norm(rail.velocity)), 3)}
-    out.update(_peaks(legs))
+    out.update(_peaks(legs, {} if peaks_cache is None else peaks_cache))
     config = legs[-1].config  # the stage's own configuration (the stack has its own entry)
     out["static_margin_cal"] = _r(config.static_margin(float(config.timetable.cg_m[0])), 3)
     out["static_margin_burnout_cal"] = _r(config.static_margin(float(config.timetable.cg_m[-1])), 3)
@@ -106,13 +115,14 @@ def flight_summary(result) -> dict[str, Any]:
         body.pop("name")
         return {**head, **body}
     combined, upper, booster = (result.leg(n) for n in ("combined", "upper", "booster"))
+    cache: dict[int, tuple[float, float, float]] = {}
     stages = {
-        "upper": path_summary(upper.config.name, [combined, upper], site_alt, result.ballistic_failure),
-        "booster": path_summary(booster.config.name, [combined, booster], site_alt, result.ballistic_failure),
+        "upper": path_summary(upper.config.name, [combined, upper], site_alt, result.ballistic_failure, cache),
+        "booster": path_summary(booster.config.name, [combined, booster], site_alt, result.ballistic_failure, cache),
     }
     top = dict(stages["upper"])
     top.pop("name")
-    top["static_margin_cal"] = path_summary("combined", [combined], site_alt, result.ballistic_failure)["static_margin_cal"]
+    top["static_margin_cal"] = _r(combined.config.static_margin(float(combined.config.timetable.cg_m[0])), 3)
     sep = combined.event(EventKind.SEPARATION)
     if sep is not None:
         top["separation"] = {"time_s": _r(sep.time_s, 4), "altitude_m": _r(sep.position[2], 2),
