@@ -72,7 +72,7 @@ def parse_mission(text: str, source: str = "mission.toml", base_dir: Path | None
         validated = s.MissionSchema.model_validate(data)
     except ValidationError as exc:
         raise InputError(validation_problems(exc, source, data, PART_SCHEMAS, _ALL_SCHEMAS, s.MissionSchema)) from None
-    problems = _structure_problems(validated, source)
+    problems = _structure_problems(validated, source) + _missing_files(validated.atmosphere, source, base_dir)
     if problems:
         raise InputError(problems)
     stages, problems = _build_stages(validated, source, base_dir)
@@ -149,6 +149,19 @@ def _atmosphere_problems(m: s.MissionSchema, source: str) -> list[Problem]:
     if a.source == "pp" and isinstance(a.files, dict):
         problems.append(Problem(source, "atmosphere.files", "source 'pp' needs files = [ \"a.pp\", ... ]"))
     return problems
+
+
+def _missing_files(a: s.AtmosphereSchema, source: str, base_dir: Path) -> list[Problem]:
+    """Weather files named in ``[atmosphere]`` that do not exist (relative to the mission)."""
+    named: list[tuple[str, str]] = []
+    if a.file is not None:
+        named.append(("atmosphere.file", a.file))
+    if isinstance(a.files, dict):
+        named += [(f"atmosphere.files.{key}", value) for key, value in a.files.items()]
+    elif isinstance(a.files, list):
+        named += [(f"atmosphere.files[{i}]", value) for i, value in enumerate(a.files)]
+    return [Problem(source, where, f"no such file ({base_dir / name})") for where, name in named
+            if not (base_dir / name).is_file()]
 
 
 def _launch(l: s.LaunchSchema) -> Launch:
