@@ -54,8 +54,12 @@ _CODE = re.compile(r"(?P<prefix>[0-9]+(?:\.[0-9]+)?)?(?P<core>[A-Z][0-9]+(?:\.[0
 
 
 def repo_motor_dir() -> Path:
-    """The ``motors/`` folder that ships with the repository."""
-    return Path(rocketsim.__file__).resolve().parent.parent / "motors"
+    """The shipped motors: ``rocketsim/data/motors`` (in the repository a link to the
+    top-level ``motors/`` folder; in an installed wheel a copy of it), else ``motors/``
+    beside the package (a checkout where the link could not be made)."""
+    package = Path(rocketsim.__file__).resolve().parent
+    packaged = package / "data" / "motors"
+    return packaged if packaged.is_dir() else package.parent / "motors"
 
 
 def motor_search_dirs(search_dirs: list[str | os.PathLike[str]] | None = None) -> list[Path]:
