@@ -37,8 +37,9 @@ def _reference_of(motor_file: Path) -> str:
 
 
 def test_default_dir_is_the_repo_motors_folder(repo: Path) -> None:
-    assert repo_motor_dir() == repo / "motors"
-    assert motor_search_dirs() == [repo / "motors"]
+    # In a checkout the packaged folder rocketsim/data/motors is a link to motors/.
+    assert repo_motor_dir().resolve() == (repo / "motors").resolve()
+    assert [d.resolve() for d in motor_search_dirs()] == [(repo / "motors").resolve()]
 
 
 def test_shipped_files_equal_the_reference_curves(repo: Path, reference: Path) -> None:
