@@ -94,7 +94,15 @@ def test_airframe_sum() -> None:
     # CG: (0.1·0.2 + 0.5·0.8 + 1·0.6 + 0.2·0.5)/1.8 = 1.12/1.8 = 0.62222 (nose shell CG 2L/3 = 0.2)
     assert mp.mass == pytest.approx(1.8)
     assert mp.cg == pytest.approx(1.12 / 1.8, rel=1e-4)
-    assert mp.ixx > 0 and mp.izz > 0
+    # Pitch inertia about that CG, each part's own (textbook) plus m d² (parallel axis):
+    #   nose shell m(R²/4 + L²/18) = 0.1(6.25e-4 + 5e-3) = 5.625e-4;   0.1(0.2 − 0.62222)² = 0.0178272
+    #   tube m((R_i² + R_o²)/4 + L²/12) = 0.5(1.22525e-3 + 0.0833333) = 0.0422793;
+    #        0.5(0.8 − 0.62222)² = 0.0158025
+    #   point 1.0(0.6 − 0.62222)² = 4.938e-4;  parachute (a point) 0.2(0.5 − 0.62222)² = 2.9877e-3
+    #   → 0.079953 kg·m²
+    # Roll: nose shell mR²/2 = 1.25e-4; tube m(R_i² + R_o²)/2 = 1.22525e-3 → 1.35025e-3 kg·m²
+    assert mp.ixx == pytest.approx(0.079953, rel=1e-4)
+    assert mp.izz == pytest.approx(1.35025e-3, rel=1e-4)
 
 
 def test_overrides_replace_each_value() -> None:

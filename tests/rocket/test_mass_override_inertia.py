@@ -39,4 +39,8 @@ def test_given_inertia_wins_over_scaling() -> None:
 def test_point_mass_only_design_has_nonzero_inertia() -> None:
     parts = (Nose("ogive", 0.3, 0.1, 0.0, 0.0), Tube(1.2, 0.096, 0.1, 0.0, 0.3), PointMass(2.0, 0.8))
     props = airframe_mass_properties(parts, None)
-    assert props.ixx > 0.0 and props.izz > 0.0
+    # The thin-walled tube of the body's length (nose 0.3 + tube 1.2 = 1.5 m) and largest
+    # radius R = 0.05 m with the 2 kg: roll m R² = 0.005, pitch m(R²/2 + L²/12) =
+    # 2(0.00125 + 0.1875) = 0.3775 kg·m² (thin cylindrical shell, any mechanics text).
+    assert props.ixx == pytest.approx(0.3775, rel=1e-9)
+    assert props.izz == pytest.approx(0.005, rel=1e-9)
