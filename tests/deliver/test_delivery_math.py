@@ -86,4 +86,15 @@ def test_latlon_of_the_site_is_the_pad_and_signs_follow_the_frame() -> None:
     assert latlon_to_local(52.175, 0.043, 52.175, 0.043) == pytest.approx((0.0, 0.0), abs=1e-9)
     east, north = latlon_to_local(52.170, 0.050, 52.175, 0.043)  # south-east of the pad
     assert east > 0 and north < 0
-    assert math.hypot(east, north) == pytest.approx(736.0, abs=10.0)  # ~556 m south, ~478 m east
+    # By hand with the WGS-84 radii at φ0 = 52.175° (formulas in the test above):
+    #   north = M·dφ = 6 375 340 m · radians(−0.005) = −556.35 m
+    #   east  = N·cos φ0·dλ = 6 391 499 m · 0.613 25 · radians(0.007) = 478.87 m
+    # A tangent plane departs from these arc lengths by terms of order d²/R ≈ 0.05 m here.
+    lat0 = math.radians(52.175)
+    e2 = WGS84_F * (2 - WGS84_F)
+    m_radius = WGS84_A * (1 - e2) / (1 - e2 * math.sin(lat0) ** 2) ** 1.5
+    n_radius = WGS84_A / math.sqrt(1 - e2 * math.sin(lat0) ** 2)
+    assert north == pytest.approx(m_radius * math.radians(-0.005), abs=0.1)
+    assert north == pytest.approx(-556.35, abs=0.1)
+    assert east == pytest.approx(n_radius * math.cos(lat0) * math.radians(0.007), abs=0.1)
+    assert east == pytest.approx(478.87, abs=0.1)
