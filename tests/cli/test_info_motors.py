@@ -210,7 +210,7 @@ def test_info_agrees_with_hand_calculation(info_json):
     assert main["cd_s_m2"] == pytest.approx(1.2 * 1.766, abs=1e-5)
 
 
-def test_info_close_to_crs_intab(info_json):
+def test_info_close_to_crs_intab(info_json, reference: Path):
     """CRS's own INTAB for this design (reference/crs/designs/intab_summary.csv):
     mass 5.692 → 4.515 kg, CG 1.371 → 1.250 m, CNa 8.958, Xcp 1.527 m.
 
@@ -226,7 +226,8 @@ def test_info_close_to_crs_intab(info_json):
       9.168 at d = 0.075; Xcp moves from 1.536 to 1.526 m (CRS 1.527).
     Tolerances below are set by those explained differences, not tuned to the data.
     """
-    rows = list(csv.DictReader((REPO.parent / "shared" / "reference" / "crs" / "designs" / "intab_summary.csv").open()))
+    with (reference / "crs" / "designs" / "intab_summary.csv").open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
     crs = next(r for r in rows if r["case"].startswith("clv2s1_k660"))
     (cfg,) = info_json["configurations"]
     crs_mass, crs_mass_bo = float(crs["liftoff_mass_kg"]), float(crs["burnout_mass_kg"])
@@ -238,7 +239,7 @@ def test_info_close_to_crs_intab(info_json):
     assert cfg["cp_m"] == pytest.approx(float(crs["Xcp_m"]), abs=0.015)
     cna_076, xcp_076 = barrowman(0.076)
     assert cna_076 == pytest.approx(float(crs["CNa"]), rel=0.002)
-    assert xcp_076 == pytest.approx(float(crs["Xcp_m"]), abs=0.01)
+    assert xcp_076 == pytest.approx(float(crs["Xcp_m"]), abs=0.002)  # 1.5263 vs 1.5274
 
 
 # --- rocketsim motors ------------------------------------------------------------------------------
