@@ -133,13 +133,28 @@ def test_wgdos_structured_p407(reference: Path) -> None:
 
 
 def test_little_endian(reference: Path) -> None:
-    fields = read_pp(_pp(reference, "qrparm.orog.little_endian.pp"))
+    path = _pp(reference, "qrparm.orog.little_endian.pp")
+    fields = read_pp(path)
     assert [f.stash for f in fields] == [33, 34, 35, 36, 37, 17, 18]
     assert fields[0].pole == pytest.approx((45.0, 248.0))
     assert fields[0].data.shape == (110, 160)
     assert fields[0].header["BDY"] < 0 and fields[0].y[0] > fields[0].y[-1]
     assert fields[0].validity_time is None
-    assert np.nanmax(fields[0].data) == pytest.approx(6029.095, abs=1e-3)
+    # The first field decoded here by hand (UMDP F3): a 4-byte record length, the 64-word
+    # header (45 integers, then 19 reals; LBROW = word 18, LBNPT = word 19, LBPACK = word 21,
+    # BPLAT/BPLON = real words 11/12), the length again; then the data record. LBPACK = 0:
+    # plain 32-bit reals, here little-endian.
+    raw = path.read_bytes()
+    n_head = int(np.frombuffer(raw[:4], "<i4")[0])
+    ints = np.frombuffer(raw[4:4 + 45 * 4], "<i4")
+    reals = np.frombuffer(raw[4 + 45 * 4:4 + n_head], "<f4")
+    assert n_head == 256 and (ints[17], ints[18], ints[20], ints[41]) == (110, 160, 0, 33)
+    assert (reals[10], reals[11]) == (45.0, 248.0)
+    start = 4 + n_head + 4
+    n_data = int(np.frombuffer(raw[start:start + 4], "<i4")[0])
+    data = np.frombuffer(raw[start + 4:start + 4 + n_data], "<f4").reshape(110, 160)
+    np.testing.assert_array_equal(fields[0].data, data)
+    assert np.nanmax(fields[0].data) == pytest.approx(6029.095, abs=1e-3)  # = data.max() above
 
 
 def test_other_samples_parse(reference: Path) -> None:
@@ -181,6 +196,14 @@ def test_colpex_table(reference: Path, tmp_path: Path) -> None:
     winds = _colpex_winds(tmp_path, colpex, 7.0, -3.0)
     site = _colpex_site(colpex)
     table = read_pp_atmosphere((colpex_path, winds), datetime(2009, 9, 9, 22, 10), site)
+    # Check values of reference/weather/README.md ("small_colpex_theta_p_alt.pp", 22:10 UTC,
+    # point 41, 41), and by hand from its θ and p with T = θ(p/1e5)^κ, κ = 287.05/1005:
+    #   level 1: θ 283.948 K, p 98525.2 Pa → T = 283.948·0.985252^0.285622 = 282.746 K,
+    #            ρ = p/(R T) = 98525.2/(287.05·282.746) = 1.21393 kg/m³, z = 412.39 m
+    #   level 10: θ 286.628 K, p 94206.4 Pa → T = 281.783 K, ρ = 1.16468 kg/m³, z = 784.27 m
+    for th, p, t, rho in ((283.948, 98525.2, 282.746, 1.21393), (286.628, 94206.4, 281.783, 1.16468)):
+        assert th * (p / 1e5) ** KAPPA == pytest.approx(t, abs=1.5e-3)
+        assert p / (R * th * (p / 1e5) ** KAPPA) == pytest.approx(rho, abs=1e-5)
     assert table.altitude_m.size == 10 and np.all(np.diff(table.altitude_m) > 0)
     assert table.altitude_m[0] == pytest.approx(412.39, abs=0.02)
     assert table.temperature_K[0] == pytest.approx(282.746, abs=2e-3)
