@@ -34,13 +34,15 @@ def test_reference_table_lists_every_eng(reference: Path) -> None:
     assert len(table) == 17
 
 
-def test_total_impulse_of_every_reference_motor_within_1_percent(reference: Path) -> None:
-    # "Itot eng" column: trapezoid rule with the implicit (0,0) start, reference/motors/README.md
+def test_total_impulse_of_every_reference_motor_to_the_readme_rounding(reference: Path) -> None:
+    # "Itot eng" column: trapezoid rule with the implicit (0,0) start, reference/motors/README.md.
+    # The README rounds Itot and peak to whole N·s / N and burn to 0.01 s, so each must agree
+    # to half a unit of that last place (was 1 % and 0.5 %: 24 N·s of slack on a K660).
     for name, row in reference_table(reference).items():
         (motor,) = read_eng(reference / "motors" / name)
-        assert motor.total_impulse_ns == pytest.approx(row["itot"], rel=0.01), name
-        assert motor.burn_time_s == pytest.approx(row["burn"], abs=0.006), name
-        assert motor.peak_thrust_n == pytest.approx(row["peak"], rel=0.005), name
+        assert motor.total_impulse_ns == pytest.approx(row["itot"], abs=0.5), name
+        assert motor.burn_time_s == pytest.approx(row["burn"], abs=0.005 + 1e-9), name
+        assert motor.peak_thrust_n == pytest.approx(row["peak"], abs=0.5), name
         # the file's points, plus the (0, 0) start when the first point is later
         implicit = 0 if motor.thrust_n[0] > 0 else 1
         assert len(motor.time_s) == row["pts"] + implicit, name
