@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 
@@ -34,9 +33,8 @@ def test_cli_delivers_and_writes_the_fly_outputs(windy_clv2_path, tmp_path) -> N
     # Each flight is shown as it happens, then the final setting.
     assert res.output.count("flight ") >= summary["iterations"]
     assert f"declination {summary['declination_deg']:.2f}°" in res.output
-    if importlib.util.find_spec("rocketsim.output.flight_files") is not None:  # the fly writers exist
-        for name in ("ascent.csv", "descent.csv", "flight_variables.csv", "trajectory.png"):
-            assert (out / name).is_file(), name
+    for name in ("ascent.csv", "descent.csv", "flight_variables.csv", "trajectory.png"):
+        assert (out / name).is_file(), name
 
 
 def test_cli_accepts_a_negative_first_coordinate(windy_clv2_path, tmp_path) -> None:

@@ -2,15 +2,11 @@
 
 from __future__ import annotations
 
-import importlib.util
 import math
 
 import pytest
 
 from rocketsim.flight.events import EventKind
-
-pytestmark = pytest.mark.skipif(importlib.util.find_spec("rocketsim.flight.staged") is None,
-                                reason="two-stage flight (rocketsim/flight/staged.py) not written yet")
 
 
 @pytest.mark.parametrize("target", [(300.0, -120.0), (1000.0, 1000.0), (-500.0, 800.0), (2500.0, 1500.0)],

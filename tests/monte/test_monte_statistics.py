@@ -39,7 +39,7 @@ def test_ellipse_geometry_and_orientation():
     assert tilted.orientation_deg == pytest.approx(45.0)  # north-east
 
 
-def test_kml_parses_and_places_points(reference):
+def test_kml_parses_and_places_points():
     land = np.array([[100.0, 0.0], [0.0, 200.0], [50.0, 50.0]])
     cov = np.cov(land.T)
     stats = {"main": LegStatistics("main", 3, land, np.zeros((3, 3)), land.mean(axis=0), cov,

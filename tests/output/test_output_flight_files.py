@@ -32,7 +32,6 @@ def single(repo):
 
 @pytest.fixture(scope="module")
 def staged(repo):
-    pytest.importorskip("rocketsim.flight.staged")
     return fly(load_mission(repo / "missions" / "camdart.toml"))
 
 
