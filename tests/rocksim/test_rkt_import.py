@@ -24,7 +24,10 @@ GEOMETRY_FILES = [
     "TubeFins1.rkt", "TubeFins2.rkt", "rocksimTestRocket2.rkt",
 ]
 
-# Rocksim's stored Barrowman CP vs ours, tolerance 5 % unless explained:
+# Rocksim's stored Barrowman CP vs ours, to 1.5 mm (or 0.2 %): the comparable files agree to
+# 1.3 mm (rocksimTestRocket2's stacks 0.5 mm, PodFins 566.4/567.7 mm, FinsOnTransitions
+# 50.9/51.9 mm), so a
+# 5 % band (44 mm on rocksimTestRocket2) would hide a misplaced fin set. Not comparable:
 #  * PodTest: the four external pods carry nose cones and fins that Rocksim includes in its
 #    CP (458 mm); rocketsim keeps pods as mass only, so our CP (346 mm) has only the main
 #    nose and transition. Not comparable.
@@ -102,8 +105,10 @@ def test_mass_and_cg_match_rocksim(rocksim_dir: Path, name: str) -> None:
     parts = [p for s in result.stages for p in s.parts]
     props = airframe_mass_properties(parts)
     mass, cg = _stored_mass_cg(rocksim_dir / name)
-    assert props.mass == pytest.approx(mass, rel=0.01)
-    assert props.cg == pytest.approx(cg, rel=0.01)
+    # Same stored masses at the same stored CGs: the sums agree to rounding (largest CG gap
+    # 0.03 %, rocksimTestRocket2), so 1 % would be ~2 cm of slack on a 2 m stack.
+    assert props.mass == pytest.approx(mass, rel=1e-6)
+    assert props.cg == pytest.approx(cg, rel=5e-4)
 
 
 def test_stage_cg_stored_by_rocksim(rocksim_dir: Path) -> None:
@@ -123,7 +128,7 @@ def test_cp_matches_rocksim_barrowman(rocksim_dir: Path, name: str) -> None:
     result = import_rocksim(rocksim_dir / name)
     for k in range(len(result.stages)):  # stacks: top alone, top two, all three
         stack = [p for s in result.stages[: k + 1] for p in s.parts]
-        assert barrowman(stack).xcp == pytest.approx(stored[k], rel=0.05)
+        assert barrowman(stack).xcp == pytest.approx(stored[k], rel=2e-3, abs=1.5e-3)
 
 
 def test_file_without_geometry_fails_cleanly(rocksim_dir: Path) -> None:
