@@ -29,6 +29,10 @@ def test_prandtl_glauert_subsonic(mach: float) -> None:
 def test_supersonic_branches() -> None:
     # Drag: 1 + K/√(M² − 1), K = 0.85 √0.44 = 0.563826; at M = 2: 1 + 0.563826/√3 = 1.325525
     assert drag_compressibility(2.0) == pytest.approx(1.325525, rel=1e-6)
+    # 1.85 at M 1.2 and 2.0 at M 1.05 are the model's chosen anchors (compressibility.py
+    # docstring: a representative transonic rise of about 2×, Hoerner 1965 / Niskanen 2009,
+    # not a fit): these two lines pin the definition; K above follows from the first,
+    # 0.85·√(1.2² − 1) = 0.85·√0.44.
     assert drag_compressibility(1.2) == pytest.approx(1.85, rel=1e-12)
     # CNa: √(1/(M² − 1) + 0.25); M = 2: √(1/3 + 1/4) = 0.763763 (Ackeret 1/√3 = 0.577 with the floor)
     assert normal_force_compressibility(2.0) == pytest.approx(0.763763, rel=1e-6)

@@ -142,6 +142,7 @@ MY_K660 = "K660 54 572 0 1.0 2.0 Cesaroni\n0.5 2000\n1 0\n"
 def test_search_dirs_passed_in_come_first(tmp_path: Path) -> None:
     _write(tmp_path / "mine", "whatever.eng", MY_K660)
     assert find_motor("K660", search_dirs=[tmp_path / "mine"]).total_impulse_ns == pytest.approx(1000.0)
+    # the shipped K660: 2437.4 N·s, the RSE Itot and CRS's motors_index.csv (reference/motors/README.md)
     assert find_motor("K660").total_impulse_ns == pytest.approx(2437.4, abs=0.1)
     assert find_motor("N2500", search_dirs=[tmp_path / "mine", tmp_path / "missing"]).code == "N2500"
 
