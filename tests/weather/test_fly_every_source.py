@@ -221,5 +221,15 @@ def test_clv2_flies_with_every_source(reference: Path, repo: Path, tmp_path: Pat
 
 
 def test_isa_reference_flight(isa_apogee: float) -> None:
-    # what the band is relative to: CLV2 on a K660 climbs to about 3.6 km in still ISA air
-    assert 3000.0 < isa_apogee < 4200.0
+    # What the band is relative to: CLV2 on a K660 climbs to about 3.6 km (3604 m) in still
+    # ISA air. This is a sanity band on the baseline only, not a physics check: the flight
+    # model itself is checked against independent solutions in tests/flight (1-D point mass,
+    # vacuum energy, terminal speed). The one hard bound by hand: no flight with drag can
+    # beat the vacuum ceiling of the K660's impulse on the burnt-out rocket, (I/m_b)²/(2 g0)
+    # (m ≥ m_b throughout, so v ≤ I/m_b), with I = 2437.4 N·s (crs/motors/motors_index.csv;
+    # reference/motors/README.md: 2437) and m_b = 4.5255 kg (tests/cli/test_info_motors.py
+    # hand sum) → (538.6 m/s)²/19.613 m/s² = 14.79 km.
+    vacuum_ceiling = (2437.4 / 4.5255) ** 2 / (2 * 9.80665)
+    assert vacuum_ceiling == pytest.approx(14790.0, rel=1e-3)
+    assert isa_apogee < vacuum_ceiling
+    assert 3000.0 < isa_apogee < 4200.0  # regression guard on the baseline (3604 m when written)
