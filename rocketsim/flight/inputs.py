@@ -62,12 +62,6 @@ class KernelInputs:
         return replace(self, params=p)
 
 
-def _mach_table(rows: tuple[tuple[float, float], ...] | None) -> np.ndarray:
-    if not rows:
-        return np.zeros((1, 2))
-    return np.ascontiguousarray(np.array(rows, dtype=float))
-
-
 def kernel_inputs(
     config: Configuration,
     atmosphere: AtmosphereTable,
@@ -103,16 +97,9 @@ def kernel_inputs(
     p[d.P_CD_MULT] = perturbation.cd_mult
     p[d.P_G0] = G0
     p[d.P_R_EARTH] = R_EARTH
-    return KernelInputs(
-        params=p,
-        timetable=config.timetable.as_matrix(),
-        drag_alpha=np.ascontiguousarray(config.drag.alpha_rad, dtype=float),
-        drag_logre=np.ascontiguousarray(np.log10(config.drag.reynolds), dtype=float),
-        drag_cd=np.ascontiguousarray(config.drag.cd, dtype=float),
-        mach_cd=_mach_table(aero.cd_mach),
-        mach_cd_on=_mach_table(aero.cd_mach_power_on),
-        atmos=np.ascontiguousarray(atmosphere.as_matrix()),
-    )
+    timetable, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on = config.kernel_tables
+    return KernelInputs(p, timetable, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on,
+                        np.ascontiguousarray(atmosphere.as_matrix()))
 
 
 def vacuum_like(inputs: KernelInputs) -> KernelInputs:

@@ -167,7 +167,6 @@ def _canopy_row(t_open: float, chute, multiplier: float) -> list[float]:
 def recover(
     config: Configuration,
     inputs: KernelInputs,
-    atmosphere: AtmosphereTable,
     site_altitude: float,
     t0: float,
     y0: np.ndarray,
@@ -230,7 +229,7 @@ def recover(
         if main_open:
             events.append(_event(EventKind.MAIN, at_apogee))
     y = np.concatenate([y6[0:3], y6[7:10]])
-    d_inputs = descent_inputs(atmosphere, site_altitude, mass)
+    d_inputs = descent_inputs(inputs.atmos, site_altitude, mass)  # the matrix the ascent used
     while True:
         ev = [(ig.EVENT_ALTITUDE, 0.0, -1)]
         if main_pending:
@@ -274,7 +273,7 @@ def fly_leg(
     warnings: list[str] = []
     if cause is None and events and events[-1].kind == EventKind.APOGEE:
         t, y = segments[-1].t_end, segments[-1].y_end
-        more, more_events, cause, warnings = recover(config, inputs, atmosphere, site_altitude, t, y,
+        more, more_events, cause, warnings = recover(config, inputs, site_altitude, t, y,
                                                      ballistic_failure, perturbation, tolerance)
         segments += more
         events += more_events

@@ -10,7 +10,10 @@ only place they are put together. Staged missions derive their three configurati
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
+
+import numpy as np
 
 from rocketsim.aero.barrowman import BarrowmanResult, barrowman
 from rocketsim.aero.datcom import DragTable, drag_table
@@ -59,6 +62,24 @@ class Configuration:
     def burnout_mass(self) -> float:
         """Mass at the last row of the time table, kg."""
         return float(self.timetable.mass_kg[-1])
+
+    @functools.cached_property
+    def kernel_tables(self) -> tuple[np.ndarray, ...]:
+        """The tables as the compiled kernel reads them, built once per configuration:
+        (INTAB1 (n, 11), drag α axis (rad), drag log10 Re axis, Cd grid, Cd(Mach) rows,
+        powered Cd(Mach) rows); a missing Mach table is a (1, 2) array of zeros."""
+
+        def mach(rows: tuple[tuple[float, float], ...] | None) -> np.ndarray:
+            return np.ascontiguousarray(np.array(rows, dtype=float)) if rows else np.zeros((1, 2))
+
+        return (
+            self.timetable.as_matrix(),
+            np.ascontiguousarray(self.drag.alpha_rad, dtype=float),
+            np.ascontiguousarray(np.log10(self.drag.reynolds), dtype=float),
+            np.ascontiguousarray(self.drag.cd, dtype=float),
+            mach(self.aero.cd_mach),
+            mach(self.aero.cd_mach_power_on),
+        )
 
     def static_margin(self, cg: float) -> float:
         """(Xcp − CG) / reference diameter, in calibres."""
