@@ -139,16 +139,24 @@ def build_atmosphere(spec: AtmosphereSpec, site: Site, source_label: str = "miss
     """The atmosphere table the mission uses: source table, extended to cover the pad …
     86 km, plus ``spec.wind`` (see the module docstring). Raises InputError for an unknown
     source, a missing key, or a faulty file."""
+    return build_atmosphere_and_top(spec, site, source_label)[0]
+
+
+def build_atmosphere_and_top(spec: AtmosphereSpec, site: Site, source_label: str = "mission.toml"
+                             ) -> tuple[AtmosphereTable, float]:
+    """:func:`build_atmosphere`, and the top of the source's own data (m ASL), above which
+    the table is the ISA continuation — reading the source once."""
     builder = BUILDERS.get(spec.source)
     if builder is None:
         known = ", ".join(sorted(BUILDERS))
         raise InputError.single(
             source_label, "atmosphere.source", f"unknown source {spec.source!r}; expected one of {known}"
         )
-    table = extend_table(builder(spec, site, source_label), site.altitude)
+    raw = builder(spec, site, source_label)
+    table = extend_table(raw, site.altitude)
     if spec.wind is not None:
         table = with_constant_wind(table, spec.wind.speed, spec.wind.from_deg)
-    return table
+    return table, float(np.asarray(raw.altitude_m)[-1])
 
 
 def _isa_offset_rows(

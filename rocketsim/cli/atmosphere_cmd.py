@@ -20,15 +20,6 @@ from rocketsim.cli.common import DEFAULT_MISSION, EXIT_INPUT, console, fail, gua
 PNG_NAME = "atmosphere.png"
 
 
-def _source_top_m(mission) -> float:
-    """Top of the source's own table (before ``build_atmosphere`` extends it), m ASL."""
-    from rocketsim.atmosphere.build import BUILDERS
-
-    spec = mission.atmosphere
-    raw = BUILDERS[spec.source](spec, mission.launch.site, mission.source_label)
-    return float(np.asarray(raw.altitude_m)[-1])
-
-
 def _source_name(mission) -> str:
     """Short label of the mission's atmosphere source for the plot title."""
     spec = mission.atmosphere
@@ -58,7 +49,7 @@ def atmosphere(
     top: Optional[float] = typer.Option(None, "--top", help="Top of the plot, m above mean sea level."),
 ) -> None:
     """Write the atmosphere table the mission uses (CSV) and a plot of it (atmosphere.png)."""
-    from rocketsim.flight.fly import mission_atmosphere
+    from rocketsim.atmosphere.build import build_atmosphere_and_top
     from rocketsim.formats.atmosphere_csv import write_atmosphere_csv
     from rocketsim.mission.loader import load_mission
     from rocketsim.output.atmosphere_plot import atmosphere_figure, wind_from_deg
@@ -70,8 +61,7 @@ def atmosphere(
     png_path = csv_path.parent / PNG_NAME
     with guarded():
         loaded = load_mission(mission)
-        table = mission_atmosphere(loaded)
-        source_top = _source_top_m(loaded)
+        table, source_top = build_atmosphere_and_top(loaded.atmosphere, loaded.launch.site, loaded.source_label)
         site = loaded.launch.site.altitude
         try:
             csv_path.parent.mkdir(parents=True, exist_ok=True)
