@@ -39,3 +39,21 @@ def reference() -> Path:
 def repo() -> Path:
     """The repository root (missions/, motors/ live here)."""
     return REPO
+
+
+@pytest.fixture(scope="session")
+def prepared(repo: Path):
+    """missions/clv2s1_k660.toml with its derived tables (immutable, shared by the Monte
+    Carlo and cluster tests)."""
+    from rocketsim.flight.fly import prepare
+    from rocketsim.mission.loader import load_mission
+
+    return prepare(load_mission(repo / "missions" / "clv2s1_k660.toml"))
+
+
+@pytest.fixture(scope="session")
+def model(prepared):
+    """The default uncertainty model of :func:`prepared`'s mission."""
+    from rocketsim.monte.uncertainty import uncertainty_model
+
+    return uncertainty_model(prepared.mission)

@@ -44,10 +44,9 @@ from typing import Any
 import numpy as np
 
 from rocketsim.errors import InputError, RocketsimError
-from rocketsim.flight.fly import PreparedMission, fly
-from rocketsim.monte.runner import Progress, RunJob, StreamedRuns, columns_for, leg_names
-from rocketsim.monte.runmeta import run_settings, start_run
-from rocketsim.monte.runsfile import OrderedWriter, open_for_append, rewrite_in_order, scan_runs
+from rocketsim.flight.fly import PreparedMission
+from rocketsim.monte.runner import Progress, RunJob, StreamedRuns, plan_runs
+from rocketsim.monte.runsfile import OrderedWriter, open_for_append, rewrite_in_order
 from rocketsim.monte.uncertainty import UncertaintyModel
 
 #: Runs per task: a few hundred keeps the scheduler's per-task cost (~1 ms) far below a
@@ -233,24 +232,15 @@ def run_monte_carlo_cluster(
     plus ``scheduler``, ``chunk_size`` (runs per task) and ``max_in_flight`` (chunks
     submitted ahead of the first unwritten one; default 4 per worker thread, at least 8).
     """
-    if n < 1:
-        raise InputError.single(prepared.mission.source_label, "monte.n", f"must be >= 1, got {n}")
     if chunk_size is not None and chunk_size < 1:
         raise InputError.single("--chunk-size", "", f"must be >= 1, got {chunk_size}")
     import_distributed()  # the install hint before any work
-    path = Path(runs_csv)
-    legs = leg_names(prepared)
-    columns = columns_for(legs)
-    done, failed, end = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0, 0)
-    resumed = int(done.sum())
-    start_run(path, run_settings(prepared, model, seed=seed, n=n, ballistic_failure=ballistic_failure), resumed > 0)
-    nominal = fly(prepared, ballistic_failure=ballistic_failure)
-    job = RunJob(prepared, model, seed, legs, ballistic_failure)
-    tally = _Tally(n, resumed, failed)
+    plan = plan_runs(prepared, model, n, seed, runs_csv, ballistic_failure, resume)
+    tally = _Tally(n, plan.resumed, plan.failed)
     with connect(scheduler) as client:
-        window = _open_window(client, job, np.flatnonzero(~done), chunk_size or DEFAULT_CHUNK, max_in_flight)
-        with open_for_append(path, columns, appending=resumed > 0, end=end) as handle:
-            _write_as_completed(client, window, OrderedWriter(handle, range(window.count)), tally, path, progress)
-    if resumed:
-        rewrite_in_order(path, columns, seed, n)
-    return StreamedRuns(columns, legs, n, seed, nominal, path, resumed, tally.failed)
+        window = _open_window(client, plan.job, np.flatnonzero(~plan.done), chunk_size or DEFAULT_CHUNK, max_in_flight)
+        with open_for_append(plan.path, plan.columns, appending=plan.resumed > 0, end=plan.end) as handle:
+            _write_as_completed(client, window, OrderedWriter(handle, range(window.count)), tally, plan.path, progress)
+    if plan.resumed:
+        rewrite_in_order(plan.path, plan.columns, seed, n)
+    return StreamedRuns(plan.columns, plan.legs, n, seed, plan.nominal, plan.path, plan.resumed, tally.failed)

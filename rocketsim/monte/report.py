@@ -13,12 +13,12 @@ from rocketsim.mission.model import Mission
 from rocketsim.monte.figures import apogee_figure, landing_figure, trajectory_figure
 from rocketsim.monte.kml import landing_kml
 from rocketsim.monte.accumulate import SafeArea
-from rocketsim.monte.runner import MonteRuns, StreamedRuns
+from rocketsim.monte.runner import StreamedRuns
 from rocketsim.monte.statistics import accumulate, statistics_from, summary_from
 from rocketsim.output.atomic import atomic_write_text, save_figure
 
 
-def write_monte_outputs(runs: MonteRuns | StreamedRuns, mission: Mission, out_dir: str | Path,
+def write_monte_outputs(runs: StreamedRuns, mission: Mission, out_dir: str | Path,
                         model: dict[str, Any] | None = None, plots: bool = True,
                         area: SafeArea | None = None) -> tuple[dict[str, Any], list[Path]]:
     """Write the summary and figures into ``out_dir``; returns (summary, paths written).

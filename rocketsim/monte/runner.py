@@ -51,7 +51,7 @@ from rocketsim.monte.runsfile import (  # csv_line and read_runs: public names k
 )
 from rocketsim.monte.wind import profile
 
-__all__ = ["COMMON_COLUMNS", "LEG_COLUMNS", "MonteRuns", "Progress", "RunJob", "StreamedRuns", "columns_for",
+__all__ = ["COMMON_COLUMNS", "LEG_COLUMNS", "Progress", "RunJob", "StreamedRuns", "columns_for",
            "csv_line", "default_jobs", "leg_names", "read_runs", "run_monte_carlo"]
 
 COMMON_COLUMNS: tuple[str, ...] = (
@@ -91,43 +91,9 @@ class Progress:
 
 
 @dataclass(frozen=True, eq=False)
-class MonteRuns:
-    """Runs held in memory: ``rows[i]`` is run i's CSV fields (text, in :attr:`columns`
-    order). The runners return :class:`StreamedRuns`; this form stays for callers that
-    build a few runs themselves (the statistics take either)."""
-
-    columns: tuple[str, ...]
-    legs: tuple[str, ...]
-    rows: dict[int, list[str]]
-    seed: int
-    nominal: FlightResult
-    resumed: int = 0
-
-    def column(self, name: str) -> np.ndarray:
-        """One column over the runs in index order, as floats (empty → NaN)."""
-        j = self.columns.index(name)
-        return np.array([float(self.rows[i][j]) if self.rows[i][j] != "" else math.nan for i in sorted(self.rows)])
-
-    def ok(self) -> np.ndarray:
-        """Boolean mask (index order) of the runs that flew to the ground."""
-        j = self.columns.index("status")
-        return np.array([self.rows[i][j] == "ok" for i in sorted(self.rows)], dtype=bool)
-
-    @property
-    def n(self) -> int:
-        """Number of runs."""
-        return len(self.rows)
-
-    def iter_rows(self) -> Iterator[list[str]]:
-        """The rows in index order (what the statistics stream over)."""
-        for i in sorted(self.rows):
-            yield self.rows[i]
-
-
-@dataclass(frozen=True, eq=False)
 class StreamedRuns:
     """Finished runs kept only on disk (bounded memory at any n): ``runs_csv`` holds rows
-    0…n−1 in index order. Same statistics interface as :class:`MonteRuns`."""
+    0…n−1 in index order; the statistics stream over :meth:`iter_rows`."""
 
     columns: tuple[str, ...]
     legs: tuple[str, ...]
@@ -340,6 +306,39 @@ class _ForkPool:
         return late
 
 
+@dataclass(frozen=True, eq=False)
+class RunPlan:
+    """What both runners (local processes, Dask) settle before flying: the file and its
+    columns, which runs a resume finds done, the nominal flight and the per-run job."""
+
+    path: Path
+    columns: tuple[str, ...]
+    legs: tuple[str, ...]
+    done: np.ndarray
+    resumed: int
+    failed: int
+    end: int
+    nominal: FlightResult
+    job: RunJob
+
+
+def plan_runs(prepared: PreparedMission, model: UncertaintyModel, n: int, seed: int, runs_csv: str | Path,
+              ballistic_failure: bool, resume: bool) -> RunPlan:
+    """Check ``n``, read back a resumed ``runs_csv``, record the run settings beside it, and
+    fly the nominal flight (which also loads the compiled kernel)."""
+    if n < 1:
+        raise InputError.single(prepared.mission.source_label, "monte.n", f"must be >= 1, got {n}")
+    path = Path(runs_csv)
+    legs = leg_names(prepared)
+    columns = columns_for(legs)
+    done, failed, end = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0, 0)
+    resumed = int(done.sum())
+    start_run(path, run_settings(prepared, model, seed=seed, n=n, ballistic_failure=ballistic_failure), resumed > 0)
+    nominal = fly(prepared, ballistic_failure=ballistic_failure)
+    job = RunJob(prepared, model, seed, legs, ballistic_failure)
+    return RunPlan(path, columns, legs, done, resumed, failed, end, nominal, job)
+
+
 def default_jobs() -> int:
     """All the cores this process may use."""
     try:
@@ -368,20 +367,13 @@ def run_monte_carlo(
     rows kept) and propagates. Returns the runs as :class:`StreamedRuns`: the rows stay in
     ``runs_csv`` (those read back on resume included), so memory is bounded at any n.
     """
-    if n < 1:
-        raise InputError.single(prepared.mission.source_label, "monte.n", f"must be >= 1, got {n}")
-    path = Path(runs_csv)
-    legs = leg_names(prepared)
-    columns = columns_for(legs)
-    done, failed, end = scan_runs(path, columns, seed, n) if resume else (np.zeros(n, dtype=bool), 0, 0)
-    resumed = int(done.sum())
-    start_run(path, run_settings(prepared, model, seed=seed, n=n, ballistic_failure=ballistic_failure), resumed > 0)
     jobs = max(1, jobs or default_jobs())
     if "fork" not in mp.get_all_start_methods():
         jobs = 1  # without fork the workers could not inherit the prepared mission
-    nominal = fly(prepared, ballistic_failure=ballistic_failure)  # also loads the kernel before forking
-    job = RunJob(prepared, model, seed, legs, ballistic_failure)
-    todo = np.flatnonzero(~done).tolist()
+    plan = plan_runs(prepared, model, n, seed, runs_csv, ballistic_failure, resume)  # flies the nominal before forking
+    path, columns, legs, resumed, failed, end = plan.path, plan.columns, plan.legs, plan.resumed, plan.failed, plan.end
+    nominal, job = plan.nominal, plan.job
+    todo = np.flatnonzero(~plan.done).tolist()
     chunks = _chunks(todo, jobs, chunk_size)
     finished = resumed
     start = time.perf_counter()

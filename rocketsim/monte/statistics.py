@@ -171,7 +171,7 @@ def _leg_result(name: str, acc: LegAccumulator, sampled: bool) -> LegStatistics:
 
 
 def accumulate(runs, area: SafeArea | None = None) -> MonteAccumulator:
-    """One streaming pass over ``runs`` (a ``MonteRuns`` or ``StreamedRuns``: anything
+    """One streaming pass over ``runs`` (a ``StreamedRuns``, or anything
     with ``columns``, ``legs``, ``n``, ``seed`` and ``iter_rows()`` in index order)."""
     return MonteAccumulator(runs.columns, runs.legs, runs.n, runs.seed, area).add_all(runs.iter_rows())
 

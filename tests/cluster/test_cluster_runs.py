@@ -15,23 +15,11 @@ import pytest
 
 distributed = pytest.importorskip("distributed", reason="Dask distributed is not installed (pip install 'rocketsim[cluster]')")
 
-from rocketsim.flight.fly import prepare  # noqa: E402
-from rocketsim.mission.loader import load_mission  # noqa: E402
 from rocketsim.monte.accumulate import SafeArea  # noqa: E402
 from rocketsim.monte.cluster import run_monte_carlo_cluster  # noqa: E402
 from rocketsim.monte.runner import run_monte_carlo  # noqa: E402
 from rocketsim.monte.statistics import monte_summary  # noqa: E402
-from rocketsim.monte.uncertainty import uncertainty_model  # noqa: E402
 
-
-@pytest.fixture(scope="module")
-def prepared(repo):
-    return prepare(load_mission(repo / "missions" / "clv2s1_k660.toml"))
-
-
-@pytest.fixture(scope="module")
-def model(prepared):
-    return uncertainty_model(prepared.mission)
 
 
 @pytest.fixture(scope="module")

@@ -16,18 +16,8 @@ from rocketsim.errors import InputError
 from rocketsim.flight.fly import prepare
 from rocketsim.mission.loader import load_mission
 from rocketsim.monte.runner import run_monte_carlo
-from rocketsim.monte.uncertainty import uncertainty_model
 from rocketsim.monte.wind import WindProcess
 
-
-@pytest.fixture(scope="module")
-def prepared(repo):
-    return prepare(load_mission(repo / "missions" / "clv2s1_k660.toml"))
-
-
-@pytest.fixture(scope="module")
-def model(prepared):
-    return uncertainty_model(prepared.mission)
 
 
 def _start(prepared, model, path, **kw):

@@ -15,15 +15,6 @@ from rocketsim.monte.statistics import monte_summary
 from rocketsim.monte.uncertainty import uncertainty_model, zero_model
 
 
-@pytest.fixture(scope="module")
-def prepared(repo):
-    return prepare(load_mission(repo / "missions" / "clv2s1_k660.toml"))
-
-
-@pytest.fixture(scope="module")
-def model(prepared):
-    return uncertainty_model(prepared.mission)
-
 
 def test_same_seed_same_file_for_any_jobs_and_chunking(prepared, model, tmp_path):
     a = run_monte_carlo(prepared, model, n=14, seed=5, runs_csv=tmp_path / "a.csv", jobs=1)
