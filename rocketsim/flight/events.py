@@ -9,18 +9,15 @@ import numpy as np
 
 
 class EventKind(str, Enum):
-    """The events a flight records, in the order they usually happen."""
+    """The events a flight records, in the order they usually happen. A flight that
+    stops early is not an event: its leg carries the cause (``Leg.abort``)."""
 
-    IGNITION = "ignition"
-    LIFTOFF = "liftoff"
     RAIL_EXIT = "rail_exit"
-    BURNOUT = "burnout"
     SEPARATION = "separation"
     APOGEE = "apogee"
     DROGUE = "drogue_deploy"
     MAIN = "main_deploy"
     GROUND = "ground"
-    ABORT = "abort"
 
 
 @dataclass(frozen=True, eq=False)

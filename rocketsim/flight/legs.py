@@ -44,12 +44,6 @@ class Leg:
         """The first event of ``kind``, or None."""
         return next((e for e in self.events if e.kind == kind), None)
 
-    @property
-    def end_state(self) -> tuple[float, np.ndarray]:
-        """(time, state) at the end of the last segment."""
-        last = self.segments[-1]
-        return last.t_end, last.y_end
-
 
 def _event(kind: EventKind, segment: Segment, note: str = "") -> Event:
     return Event(kind, segment.t_end, segment.y_end[0:3], segment.end_velocity(), note)

@@ -85,16 +85,6 @@ def _show(value: Any) -> str:
     return str(value)
 
 
-def _lookup(data: Any, loc: tuple[Any, ...]) -> Any:
-    node = data
-    for item in loc:
-        try:
-            node = node[item]
-        except (KeyError, IndexError, TypeError):
-            return None
-    return node
-
-
 def describe(error: dict[str, Any], allowed_keys: Iterable[str]) -> str:
     """One readable sentence for one pydantic error dict."""
     kind = error["type"]

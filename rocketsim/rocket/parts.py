@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from typing import ClassVar, Literal, Union
 
 NoseShape = Literal["conical", "ogive", "parabolic", "elliptical", "von_karman", "haack", "power"]
-NOSE_SHAPES: tuple[str, ...] = ("conical", "ogive", "parabolic", "elliptical", "von_karman", "haack", "power")
 
 ParachuteRole = Literal["drogue", "main"]
 
@@ -143,7 +142,3 @@ PART_TYPES: dict[str, type] = {
     "finset": FinSet,
 }
 
-
-def part_length(part: Part) -> float:
-    """Axial length of a part in m (0 for point masses and parachutes)."""
-    return float(getattr(part, "length", 0.0) or (part.root_chord if isinstance(part, FinSet) else 0.0))
