@@ -7,6 +7,7 @@ a payload ejected mid-flight). Every function is pure: arrays in, a frozen Segme
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -77,14 +78,25 @@ class Segment:
         return dys[:, 0:3]
 
     def diagnostics(self) -> tuple[np.ndarray, np.ndarray]:
-        """(derivatives, diagnostics) at each sample; columns as in ``rocketsim.flight.layout``."""
+        """(derivatives, diagnostics) at each sample; columns as in ``rocketsim.flight.layout``.
+
+        Computed once per segment (the summary, the tables and the plots all read them)
+        and returned read-only.
+        """
+        return self._diagnostics
+
+    @functools.cached_property
+    def _diagnostics(self) -> tuple[np.ndarray, np.ndarray]:
+        i = self.inputs
         if self.kind == 6:
-            i = self.inputs
-            return ig.diagnostics(6, self.t, self.y, i.params, i.timetable, i.drag_alpha, i.drag_logre, i.drag_cd,
-                                  i.mach_cd, i.mach_cd_on, i.atmos, _NO_CANOPY)
-        p = self.inputs.params if self.inputs is not None else np.zeros(d.N_PARAMS)
-        return ig.diagnostics(3, self.t, self.y, p, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID, _NO_MACH, _NO_MACH,
-                              self.inputs.atmos, self.canopies)
+            dys, diags = ig.diagnostics(6, self.t, self.y, i.params, i.timetable, i.drag_alpha, i.drag_logre,
+                                        i.drag_cd, i.mach_cd, i.mach_cd_on, i.atmos, _NO_CANOPY)
+        else:
+            dys, diags = ig.diagnostics(3, self.t, self.y, i.params, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID,
+                                        _NO_MACH, _NO_MACH, i.atmos, self.canopies)
+        dys.setflags(write=False)
+        diags.setflags(write=False)
+        return dys, diags
 
 
 def _events(rows: list[tuple[int, float, int]]) -> np.ndarray:
