@@ -37,7 +37,7 @@ def main() -> None:
     from rocketsim.guide import run_guide
     from rocketsim.guide.runner import GuideJob, Selection, candidates, default_jobs, find_mount, mission_atmosphere
     from rocketsim.mission.loader import load_mission
-    from rocketsim.rocket.motor_library import catalogue
+    from rocketsim.motors.library import catalogue
 
     mission = load_mission(MISSION)
     entries = catalogue().entries

@@ -115,7 +115,7 @@ def real_flights(reference: Path, geometry_only: bool) -> list[Row]:
 
 def _stored(ork: Path) -> list[tuple[int, str, float]]:
     """(1-based index, status, maxaltitude) of every simulation stored in ``ork``."""
-    from rocketsim.formats.ork_container import unpack
+    from rocketsim.importers.ork_container import unpack
 
     root = ET.fromstring(unpack(ork.read_bytes(), str(ork)).data)
     out = []
@@ -130,7 +130,7 @@ def openrocket_simulations(reference: Path, designs: tuple[str, ...] = ORK_DESIG
     """Every up-to-date stored simulation of ``designs`` imported and flown by rocketsim."""
     import tempfile
 
-    from rocketsim.mission.importer import import_openrocket
+    from rocketsim.importers.design import import_openrocket
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -203,7 +203,7 @@ def main(argv: list[str] | None = None) -> int:
     start = time.perf_counter()
     text = report(args.reference)
     sys.path.insert(0, str(REPO))
-    from rocketsim.output.atomic import atomic_write_text
+    from rocketsim.atomic import atomic_write_text
 
     atomic_write_text(args.out, text)
     print(f"wrote {args.out} in {time.perf_counter() - start:.0f} s")

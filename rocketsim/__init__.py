@@ -33,7 +33,7 @@ _EXPORTS: dict[str, str] = {
     "Perturbation": "rocketsim.flight.inputs",
     "run_monte_carlo": "rocketsim.monte.runner",
     "uncertainty_model": "rocketsim.monte.uncertainty",
-    "import_rocksim": "rocketsim.mission.importer",
+    "import_rocksim": "rocketsim.importers.design",
     "InputError": "rocketsim.errors",
     "SimulationError": "rocketsim.errors",
     "DeliveryError": "rocketsim.errors",

@@ -1,4 +1,7 @@
-"""The layers of DESIGN §7 stay honest (STYLE §2): a test over the import graph.
+"""The layers of docs/architecture.md stay honest: a test over the import graph.
+
+* Each package imports only from packages on lower floors (``LAYERS``, bottom first); two
+  packages on one floor never import each other; no two modules import each other.
 
 * Only the CLI prints, uses rich or typer; nothing below it imports ``rocketsim.cli``.
 * The physics (aero, rocket, atmosphere, flight) never imports the mission loader or
@@ -39,6 +42,73 @@ def _imports(path: Path) -> set[str]:
 
 
 MODULES = _modules()
+
+#: The floors of the house, bottom first (docs/architecture.md). A name is a subpackage of
+#: ``rocketsim`` or one of its top-level modules.
+LAYERS: tuple[frozenset[str], ...] = (
+    frozenset({"__init__", "errors", "warning", "filehash", "atomic"}),  # ground floor
+    frozenset({"values"}),                 # the mission, part and motor value types
+    frozenset({"body", "atmosphere"}),     # calculators on values: geometry, mass, air
+    frozenset({"aero"}),                   # aerodynamic models
+    frozenset({"formats"}),                # readers and writers of outside files
+    frozenset({"motors"}),                 # the motor library, above its file readers
+    frozenset({"mission", "rocket"}),      # loading a mission; assembling its configurations
+    frozenset({"importers", "flight"}),    # .ork/.rkt → mission; flying a mission
+    frozenset({"output"}),                 # files and figures of one flight
+    frozenset({"monte", "deliver"}),       # studies made of many flights
+    frozenset({"guide", "compare"}),       # studies built on those
+    frozenset({"cli"}),                    # the command line
+)
+
+
+def _room(module: str) -> str:
+    """The package (or top-level module) of ``rocketsim`` a dotted module name lives in."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "__init__"
+
+
+def _floor(room: str) -> int:
+    return next(k for k, rooms in enumerate(LAYERS) if room in rooms)
+
+
+def _module_imports(name: str, path: Path) -> set[str]:
+    """The rocketsim modules ``name`` imports (``from pkg import module`` counts as the module)."""
+    known = {m for m, _ in MODULES}
+    out = set()
+    for imported in _imports(path):
+        if not imported.startswith("rocketsim"):
+            continue
+        parent = imported.rsplit(".", 1)[0]
+        if imported in known or imported + ".__init__" in known:
+            out.add(imported)
+        elif parent in known or parent + ".__init__" in known:
+            out.add(parent)
+    out.discard(name)
+    return out
+
+
+def test_every_room_has_a_floor() -> None:
+    rooms = {_room(m) for m, _ in MODULES}
+    placed = set().union(*LAYERS)
+    assert rooms <= placed, f"packages on no floor of LAYERS: {sorted(rooms - placed)}"
+
+
+@pytest.mark.parametrize("name,path", MODULES, ids=[m for m, _ in MODULES])
+def test_no_import_points_up_or_sideways(name: str, path: Path) -> None:
+    here = _room(name)
+    for imported in sorted(_module_imports(name, path)):
+        there = _room(imported)
+        if there == here:
+            continue
+        assert _floor(there) < _floor(here), (
+            f"{name} (floor {_floor(here)}, {here}) imports {imported} (floor {_floor(there)}, {there})")
+
+
+def test_no_two_modules_import_each_other() -> None:
+    graph = {name: _module_imports(name, path) for name, path in MODULES}
+    circles = sorted({tuple(sorted((a, b))) for a, found in graph.items() for b in found
+                      if a in graph.get(b, ()) and not b.endswith(".__init__") and not a.endswith(".__init__")})
+    assert not circles, f"modules that import each other: {circles}"
 PHYSICS = ("rocketsim.aero", "rocketsim.rocket", "rocketsim.atmosphere", "rocketsim.flight")
 FORBIDDEN_FOR_PHYSICS = ("rocketsim.cli", "rocketsim.mission.loader", "rocketsim.mission.schema", "rocketsim.output")
 

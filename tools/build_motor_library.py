@@ -52,7 +52,7 @@ from rocketsim.formats.motor_index import (
 from rocketsim.formats.motor_makers import MAKERS, SPELLINGS, maker_key, squeeze
 from rocketsim.formats.motor_names import common_names, normalise
 from rocketsim.formats.rse import read_rse
-from rocketsim.rocket.motor import Motor
+from rocketsim.values.motor import Motor
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the tools beside this script
 from motor_library_copies import merge_copies, prune_aliases  # noqa: E402

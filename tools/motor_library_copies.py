@@ -12,7 +12,7 @@ from typing import Any
 
 from rocketsim.formats.motor_makers import MAKERS, maker_key
 from rocketsim.formats.motor_names import common_name, common_names, normalise
-from rocketsim.rocket.motor import Motor
+from rocketsim.values.motor import Motor
 
 
 def prune_aliases(curves: list[Any]) -> None:

@@ -145,7 +145,7 @@ def readme(curves: list[Any], groups: dict[str, list[Any]], excluded: list[dict[
         "",
         "## Delays",
         "",
-        "`rocketsim.rocket.motor_library.available_delays(motor)` and `is_plugged(motor)` read the delays",
+        "`rocketsim.motors.library.available_delays(motor)` and `is_plugged(motor)` read the delays",
         "field (`rocketsim.formats.motor_delays`): RASP lists seconds separated by dashes, `0` is an",
         "ejection at burnout and `P` plugged (thrustcurve.org/info/raspformat.html); RockSim's comma lists",
         "are written with dashes and its `1000` (no ejection charge) as `P`. A `0` or empty field of a motor",

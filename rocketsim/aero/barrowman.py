@@ -5,7 +5,7 @@ NARAM-8 report (1966), and J. Barrowman's thesis (1967). Subsonic, small α, the
 carries no normal force. Fin sets of other planforms (elliptical, freeform) enter through
 their equivalent trapezoid (``FinSet`` docstring); tube fins, lugs and buttons carry no
 normal force here (the build-up aerodynamics, ``rocketsim.aero.buildup``, models them). All coefficients are per radian and referred to the reference area
-π d_ref²/4, with d_ref the largest body diameter (:func:`rocketsim.rocket.geometry.max_diameter`).
+π d_ref²/4, with d_ref the largest body diameter (:func:`rocketsim.body.geometry.max_diameter`).
 Positions ``xcp`` are in m aft of the nose tip of the complete rocket.
 
 Nose centre of pressure from slender-body theory, X_N = L − V/A_base (V the nose volume,
@@ -21,10 +21,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from rocketsim.rocket import geometry
+from rocketsim.body import geometry
 import numpy as np
 
-from rocketsim.rocket.parts import FinSet, Nose, Part, Transition
+from rocketsim.values.parts import FinSet, Nose, Part, Transition
 
 #: Nose CP as a fraction of nose length, X_N = L − V/A_base (see module docstring).
 NOSE_CP_FRACTION: dict[str, float] = {

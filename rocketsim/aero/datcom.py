@@ -33,8 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocketsim.aero.barrowman import fin_body_diameter
-from rocketsim.rocket import geometry
-from rocketsim.rocket.parts import Part
+from rocketsim.body import geometry
+from rocketsim.values.parts import Part
 
 CRITICAL_RE = 5.0e5  # laminar → turbulent transition on a flat plate (PHYSICS.md §2)
 MIN_COMPONENT_RE = 1.0e4
@@ -110,7 +110,7 @@ class DragTable:
 
 
 def drag_geometry(parts: tuple[Part, ...] | list[Part]) -> DragGeometry:
-    """Collect the DATCOM inputs from a stage's parts (see :mod:`rocketsim.rocket.geometry`)."""
+    """Collect the DATCOM inputs from a stage's parts (see :mod:`rocketsim.body.geometry`)."""
     bt = geometry.boattail(parts)
     body = BodyDragGeometry(
         nose_length=geometry.nose_length(parts),

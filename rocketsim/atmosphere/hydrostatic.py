@@ -1,7 +1,7 @@
 """Hydrostatic pressure through a temperature profile (the hypsometric equation).
 
 Used by the F214 reader (pressure up from a surface pressure) and by the ISA continuation
-of ``rocketsim.atmosphere.build``. Integration runs in geopotential altitude H (m', see
+of ``rocketsim.mission.atmosphere``. Integration runs in geopotential altitude H (m', see
 ``rocketsim.atmosphere.isa``) so that gravity is the constant g0 (USSA-1976 eq. 31):
 dp/p = −g0 dH / (R T). Between two rows the temperature is taken linear in H, which
 integrates exactly: ∫dH/T = ΔH·ln(T2/T1)/(T2 − T1) (→ ΔH/T when T2 = T1). With an ISA

@@ -19,7 +19,7 @@ grid — and calls :func:`build_profile`, which
    ρ = p/(R_d T), u and v interpolated linearly in z from the rho levels, w = 0; cut at
    the pad (a row at the pad altitude, nothing below it), from the ground up.
 
-ISA above the model top is not added here (``rocketsim.atmosphere.build`` does that).
+ISA above the model top is not added here (``rocketsim.mission.atmosphere`` does that).
 Roles: ``u, v, p_rho, p_theta, p_surface, temperature`` (manual table 2) plus the optional
 ``theta`` (STASH 00004) and ``orography`` (STASH 00033).
 """
@@ -38,7 +38,7 @@ from rocketsim.atmosphere.isa import G0, geometric_altitude, geopotential_altitu
 from rocketsim.atmosphere.rotated_pole import eqtoll, is_unrotated, rotate_winds_to_true
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.errors import InputError
-from rocketsim.mission.model import Site
+from rocketsim.values.mission import Site
 
 __all__ = ["R_DRY", "CP_DRY", "KAPPA", "P0", "G0", "HorizontalGrid", "FieldSnapshot", "build_profile"]
 

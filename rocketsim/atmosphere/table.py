@@ -4,7 +4,7 @@ Rows are altitudes above mean sea level, strictly increasing. Wind is the *air's
 velocity* in m/s toward east, north and up (never CRS's inverted sign). Outside the
 table, consumers hold the first/last row; builders therefore make tables that span every
 altitude a flight can reach (ISA is appended above a weather source's top, see
-``rocketsim.atmosphere.build``).
+``rocketsim.mission.atmosphere``).
 """
 
 from __future__ import annotations

@@ -57,10 +57,10 @@ def _source_name(mission) -> str:
 def _write(loaded, top: float | None, csv_path: Path, png_path: Path):
     """Build the mission's table, check ``--top``, write the CSV and the plot; returns
     (table, top of the source's own data in m ASL, pad altitude in m ASL)."""
-    from rocketsim.atmosphere.build import build_atmosphere_and_top
+    from rocketsim.mission.atmosphere import build_atmosphere_and_top
     from rocketsim.formats.atmosphere_csv import write_atmosphere_csv
     from rocketsim.output.atmosphere_plot import atmosphere_figure
-    from rocketsim.output.atomic import save_figure
+    from rocketsim.output.figure_file import save_figure
 
     table, source_top = build_atmosphere_and_top(loaded.atmosphere, loaded.launch.site, loaded.source_label)
     site = loaded.launch.site.altitude

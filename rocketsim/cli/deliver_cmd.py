@@ -61,7 +61,7 @@ def parse_pair(text: str, option: str) -> tuple[float, float]:
 
 
 def _target_from_latlon(loaded, text: str) -> tuple[float, float]:
-    from rocketsim.deliver.geodesy import latlon_to_local
+    from rocketsim.flight.geodesy import latlon_to_local
 
     lat, lon = parse_pair(text, "--target-latlon")
     site = loaded.launch.site

@@ -176,7 +176,7 @@ def guide(
         from rocketsim.guide import find_mount, run_guide
         from rocketsim.guide.files import write_guide_csv, write_guide_png
         from rocketsim.mission.loader import load_mission
-        from rocketsim.rocket.motor_library import catalogue
+        from rocketsim.motors.library import catalogue
 
         selection = _selection(klass, maker, diameter)
         check_option(apogee, "--apogee", low=0.0, low_open=True)

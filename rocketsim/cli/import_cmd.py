@@ -1,6 +1,6 @@
 """``rocketsim import DESIGN -o mission.toml``: a Rocksim or OpenRocket design → a mission TOML.
 
-A thin layer over :mod:`rocketsim.mission.importer` (DESIGN §2.3): one design (Rocksim
+A thin layer over :mod:`rocketsim.importers.design` (DESIGN §2.3): one design (Rocksim
 ``.rkt`` or OpenRocket ``.ork``, told apart by content), or the manual's three-file
 Rocksim route (``--combined A.rkt --booster B.rkt --upper C.rkt``). ``--config`` picks an
 OpenRocket motor configuration (name, id or number; default the design's selected one)
@@ -29,7 +29,7 @@ def _check_motor(name: str | None, option: str, output: Path) -> None:
     """Raise InputError when ``name`` is not a motor the loader will find."""
     if name is None:
         return
-    from rocketsim.rocket.motor_library import find_motor
+    from rocketsim.motors.library import find_motor
 
     local = output.parent / "motors"
     find_motor(name, search_dirs=[local] if local.is_dir() else None, source="rocketsim import", where=option)
@@ -50,7 +50,7 @@ def _write_new(path: Path, text: str, force: bool) -> None:
         raise fail(EXIT_INPUT, f"{path}: already exists; use --force to overwrite it")
     try:
         if force:
-            from rocketsim.output.atomic import atomic_write_text
+            from rocketsim.atomic import atomic_write_text
 
             atomic_write_text(path, text)
         else:
@@ -106,7 +106,7 @@ def import_design(
 ) -> None:
     """Convert an OpenRocket or Rocksim design into a commented mission TOML (check its launch settings)."""
     from rocketsim.cli.common import check_option
-    from rocketsim.mission.importer import import_design as import_one, import_rocksim
+    from rocketsim.importers.design import import_design as import_one, import_rocksim
 
     say = Printer(as_json=as_json, quiet=quiet)
     paths = list(designs or [])

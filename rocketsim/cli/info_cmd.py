@@ -135,9 +135,9 @@ def info(
 ) -> None:
     """Mass, CG, CP, CNα, Cd breakdown, static margin, motors and parts of each configuration."""
     from rocketsim.mission.loader import load_mission
-    from rocketsim.rocket.report import aero_curve, buildup_tables, configuration_report, configuration_spans
-    from rocketsim.rocket.report import mission_configurations
-    from rocketsim.rocket.report import toolbox_tables
+    from rocketsim.rocket.description import aero_curve, buildup_tables, configuration_report, configuration_spans
+    from rocketsim.rocket.description import mission_configurations
+    from rocketsim.rocket.description import toolbox_tables
 
     say = Printer(as_json=as_json, quiet=quiet)
     folder_path = output_dir(mission, out, "info") if out is not None else None

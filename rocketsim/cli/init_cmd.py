@@ -90,7 +90,7 @@ def init(
     quiet: bool = quiet_option(),
 ) -> None:
     """Write a commented template mission that flies as written."""
-    from rocketsim.output.atomic import atomic_write_text
+    from rocketsim.atomic import atomic_write_text
 
     say = Printer(as_json=as_json, quiet=quiet)
     if file.is_dir():

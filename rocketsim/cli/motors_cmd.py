@@ -4,7 +4,7 @@ and ``./motors``) by name pattern, impulse class, diameter, maker and impulse ra
 One row per motor (its chosen curve; ``--all`` adds the other curves of each motor), with
 file, manufacturer, code and designation, total impulse, average thrust (ThrustCurve.org's:
 the total impulse over the burn time between the moments the thrust crosses 5 % of its
-peak, :attr:`rocketsim.rocket.motor.Motor.average_thrust_n`), burn time (to the last point),
+peak, :attr:`rocketsim.values.motor.Motor.average_thrust_n`), burn time (to the last point),
 diameter, length, delays, masses and data source. ``--json`` prints the rows as one JSON
 list alone on stdout; ``--quiet`` prints nothing there; ``--plot DIR`` writes one PNG per
 motor found (and ``thrust_curves.png`` comparing them when 2 to 8 are found), for at most
@@ -61,7 +61,7 @@ def _nothing_found(pattern: str | None, klass: str | None, diameter: float | Non
     """The line saying that nothing matched: what was asked for (only what the user typed),
     and for a pattern the nearest motor names. An empty search is an answer, not an error
     (exit 0, like an empty ``--json`` list): the query was valid."""
-    from rocketsim.rocket.motor_library import suggest
+    from rocketsim.motors.library import suggest
 
     asked = [f"{flag} {value:g}" if isinstance(value, float) else f"{flag} {value}"
              for flag, value in (("--class", klass), ("--diameter", diameter), ("--maker", maker),
@@ -143,8 +143,8 @@ def _table(rows, show_curve: bool, hidden: int, width: int):
 def _plot(rows, folder: Path, say: Printer) -> list[Path]:
     """Write the PNGs of ``rows`` into ``folder``; the paths written."""
     from rocketsim.cli.motors_plot import MAX_OVERLAY, motor_figure, overlay_figure
-    from rocketsim.output.atomic import save_figure
-    from rocketsim.rocket.motor_library import load_entry
+    from rocketsim.output.figure_file import save_figure
+    from rocketsim.motors.library import load_entry
 
     folder.mkdir(parents=True, exist_ok=True)
     pairs = [(e, load_entry(e)) for e in rows]
@@ -171,7 +171,7 @@ def motors(
     quiet: bool = quiet_option(),
 ) -> None:
     """Search the motor library: shipped motors/, $ROCKETSIM_MOTOR_PATH and ./motors."""
-    from rocketsim.rocket.motor_library import catalogue
+    from rocketsim.motors.library import catalogue
 
     say = Printer(as_json=as_json, quiet=quiet)
     wanted_class, key = _check_options(klass, diameter, maker, min_impulse, max_impulse)

@@ -7,7 +7,7 @@
 * :func:`overlay_figure`: a few motors on one axes, each labelled with its impulse.
 
 Figures are made without pyplot and styled by :mod:`rocketsim.output.plot_style` (STYLE
-§10); the command saves them with :func:`rocketsim.output.atomic.save_figure`. They live
+§10); the command saves them with :func:`rocketsim.output.figure_file.save_figure`. They live
 beside the command because only the command draws motors; the library returns Motors.
 """
 
@@ -18,7 +18,7 @@ from matplotlib.figure import Figure
 
 from rocketsim.formats.motor_index import MotorEntry
 from rocketsim.output.plot_style import FONT_SIZE, STAGE_CYCLE, axis_label, new_figure, style_axes
-from rocketsim.rocket.motor import Motor
+from rocketsim.values.motor import Motor
 
 THRUST_COLOUR = "tab:red"
 MASS_COLOUR = "tab:blue"

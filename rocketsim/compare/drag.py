@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from rocketsim.mission.model import AeroOverrides, Mission
+from rocketsim.values.mission import AeroOverrides, Mission
 
 #: Mach spacing of a corrected table (the table's own points are kept too).
 MACH_STEP = 0.05

@@ -38,7 +38,7 @@ from rocketsim.compare.metrics import ascent_residuals, rms
 from rocketsim.errors import SimulationError
 from rocketsim.flight.fly import fly, prepare
 from rocketsim.formats.flight_log_events import FlightLog
-from rocketsim.mission.model import Mission
+from rocketsim.values.mission import Mission
 
 #: A Mach slope is fitted when the simulated ascent reaches this Mach number.
 MACH_FIT_MIN = 1.0

@@ -22,9 +22,9 @@ import tomli_w
 
 from rocketsim.compare.drag import DragCorrection, corrected_aero
 from rocketsim.errors import InputError
-from rocketsim.mission.model import Mission
+from rocketsim.values.mission import Mission
 from rocketsim.mission.writer import comment
-from rocketsim.output.atomic import atomic_write_text
+from rocketsim.atomic import atomic_write_text
 
 
 def _relocate(value: str, base: Path, target_dir: Path) -> str:

@@ -24,8 +24,9 @@ from rocketsim.flight.fly import fly, prepare
 from rocketsim.flight.summary import flight_summary
 from rocketsim.formats import flight_log_events as ev
 from rocketsim.formats.flight_log_events import FlightLog
-from rocketsim.mission.model import Mission
-from rocketsim.output.atomic import atomic_write_text, save_figure
+from rocketsim.values.mission import Mission
+from rocketsim.atomic import atomic_write_text
+from rocketsim.output.figure_file import save_figure
 
 GLITCH_RULE = (f"Hampel identifier: |sample - median of {2 * ev.HAMPEL_HALF_WINDOW + 1} samples| > "
                f"max({ev.HAMPEL_SIGMAS:g} x 1.4826 x MAD of those residuals, {ev.GLITCH_FLOOR_FRACTION:.0%} of the "

@@ -32,7 +32,7 @@ from rocketsim.deliver.linear import broyden_update, clip_to_disk, constrained_s
 from rocketsim.errors import DeliveryError, InputError, Problem, SimulationError
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import FlightResult, PreparedMission, fly, prepare
-from rocketsim.mission.model import Mission
+from rocketsim.values.mission import Mission
 
 #: Forward-difference step of the first Jacobian, degrees of tilt. Large enough that the
 #: difference is a secant over the range the Newton step will cover (the landing map is

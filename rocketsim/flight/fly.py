@@ -11,12 +11,12 @@ from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
 
-from rocketsim.atmosphere.build import build_atmosphere
+from rocketsim.mission.atmosphere import build_atmosphere
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.flight.frames import launch_quaternion, rail_direction
 from rocketsim.flight.inputs import NOMINAL, Perturbation
 from rocketsim.flight.legs import Leg, fly_leg, initial_state
-from rocketsim.mission.model import Mission, Site
+from rocketsim.values.mission import Mission, Site
 from rocketsim.rocket.configuration import Configuration, single_stage_configuration
 from rocketsim.warning import FlightWarning
 

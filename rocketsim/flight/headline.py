@@ -15,7 +15,7 @@ import numpy as np
 
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.legs import Leg
-from rocketsim.rocket.motor import initial_thrust_n
+from rocketsim.values.motor import initial_thrust_n
 
 #: Standard gravity, m/s² (CGPM 1901): the weight in thrust-to-weight.
 G0 = 9.80665
@@ -101,7 +101,7 @@ def coast_apogee_time(path: list[Leg]) -> float | None:
 def thrust_to_weight(config) -> float | None:
     """Thrust-to-weight at lift-off of ``config``, the configuration on the rail: the
     *initial thrust* (mean over the first 0.5 s, ThrustCurve.org's figure for "how heavy a
-    rocket the motor can safely lift"; :func:`rocketsim.rocket.motor.initial_thrust_n`) of
+    rocket the motor can safely lift"; :func:`rocketsim.values.motor.initial_thrust_n`) of
     every motor lit at lift-off (each of a cluster; lift-off is the first ignition, t = 0 or
     later with an ignition delay), times its thrust multiplier, over the lift-off
     weight m0·g0. The average thrust would understate a long-burn motor's lift-off push."""
@@ -157,7 +157,7 @@ def lat_lon(site, x_m: float, y_m: float) -> dict[str, float] | None:
     ``landing.kml`` use)."""
     if getattr(site, "latitude", None) is None or getattr(site, "longitude", None) is None:
         return None
-    from rocketsim.deliver.geodesy import local_to_latlon
+    from rocketsim.flight.geodesy import local_to_latlon
 
     lat, lon = local_to_latlon(np.array([x_m]), np.array([y_m]), site.latitude, site.longitude, site.altitude)
     return {"lat_deg": _r(float(lat[0]), 7), "lon_deg": _r(float(lon[0]), 7)}

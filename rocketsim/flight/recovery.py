@@ -30,7 +30,7 @@ from rocketsim.flight.events import Deployment, Event, EventKind
 from rocketsim.flight.inputs import NOMINAL, KernelInputs, Perturbation
 from rocketsim.flight.phases import Segment, descent_inputs, rigid_body, under_canopy
 from rocketsim.rocket.configuration import Configuration
-from rocketsim.rocket.parts import Parachute, RecoveryDevice, Streamer
+from rocketsim.values.parts import Parachute, RecoveryDevice, Streamer
 from rocketsim.warning import FlightWarning
 
 #: Longest a single phase may last before the flight is declared failed, s.

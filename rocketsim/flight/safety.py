@@ -1,7 +1,7 @@
 """The safety warnings of a flight (DESIGN §3), from its stored solution.
 
 Each check is a plain function of the flight result and the mission's ``[safety]``
-thresholds (:class:`~rocketsim.mission.model.SafetyThresholds`, one place for every
+thresholds (:class:`~rocketsim.values.mission.SafetyThresholds`, one place for every
 threshold); each finding is a :class:`~rocketsim.warning.FlightWarning` with its code:
 
 * ``unstable`` — the static margin (x_cp − x_cg)/d_ref is below 0 at any sample of powered
@@ -39,7 +39,7 @@ import numpy as np
 
 from rocketsim.flight import layout as d
 from rocketsim.flight.events import EventKind
-from rocketsim.mission.model import SafetyThresholds
+from rocketsim.values.mission import SafetyThresholds
 from rocketsim.warning import FlightWarning
 
 #: How far above the atmosphere data's top a flight may go before it is reported, m.

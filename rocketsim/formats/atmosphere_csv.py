@@ -39,7 +39,7 @@ from rocketsim.atmosphere.table import COLUMNS, AtmosphereTable
 from rocketsim.formats._csvtext import data_lines
 from rocketsim.formats.textdecode import decode_text
 from rocketsim.errors import InputError, Problem
-from rocketsim.output.atomic import atomic_write_text
+from rocketsim.atomic import atomic_write_text
 
 #: Stop collecting problems after this many (a wrong file would otherwise give thousands).
 MAX_PROBLEMS = 20

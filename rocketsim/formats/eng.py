@@ -41,8 +41,8 @@ from rocketsim.formats.motor_curve import (
     parse_number,
     read_motor_bytes,
 )
-from rocketsim.output.atomic import atomic_write_text
-from rocketsim.rocket.motor import Motor
+from rocketsim.atomic import atomic_write_text
+from rocketsim.values.motor import Motor
 
 #: Factor from each .eng quantity's file unit to SI.
 ENG_UNITS: dict[str, float] = {

@@ -35,7 +35,7 @@ from rocketsim.atmosphere.isa import G0, R_AIR, geometric_altitude
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.errors import InputError
 from rocketsim.formats.netcdf_check import check_complete
-from rocketsim.mission.model import Site
+from rocketsim.values.mission import Site
 
 _TIME_NAMES = ("valid_time", "time")
 _LEVEL_NAMES = ("pressure_level", "level", "isobaricInhPa")

@@ -50,7 +50,7 @@ from rocketsim.atmosphere.nwp_profile import FieldSnapshot, HorizontalGrid, buil
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.errors import InputError
 from rocketsim.formats.netcdf_check import check_complete
-from rocketsim.mission.model import Site
+from rocketsim.values.mission import Site
 
 __all__ = ["ROLE_STASH", "read_metoffice"]
 

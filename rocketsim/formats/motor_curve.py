@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from rocketsim.errors import InputError, Problem
-from rocketsim.rocket.motor import Motor, impulse_and_mass
+from rocketsim.values.motor import Motor, impulse_and_mass
 
 #: Problems listed per file before the rest are only counted.
 MAX_PROBLEMS = 20

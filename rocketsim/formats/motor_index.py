@@ -18,7 +18,7 @@ file) and ``names`` (designations and common names). ``rocketsim fly`` reads onl
 file and the one curve (about 2 ms to parse, against 10–15 ms for the whole index, whose
 floats are the slow part) and never has to normalise 3400 names itself.
 
-:func:`entry_of` makes the same record from a :class:`~rocketsim.rocket.motor.Motor` read
+:func:`entry_of` makes the same record from a :class:`~rocketsim.values.motor.Motor` read
 from a user's folder (which has no index).
 """
 
@@ -37,7 +37,7 @@ from rocketsim.errors import InputError
 from rocketsim.formats.motor_delays import parse_delays, split_name_delay
 from rocketsim.formats.motor_makers import maker_key, maker_name
 from rocketsim.formats.motor_names import common_name, designated_class, normalise
-from rocketsim.rocket.motor import Motor
+from rocketsim.values.motor import Motor
 
 INDEX_NAME = "index.csv"
 EXCLUDED_NAME = "excluded.csv"

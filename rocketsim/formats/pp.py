@@ -29,7 +29,7 @@ from rocketsim.atmosphere.nwp_profile import FieldSnapshot, HorizontalGrid, buil
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.errors import InputError
 from rocketsim.formats.wgdos import WgdosError, decode_wgdos
-from rocketsim.mission.model import Site
+from rocketsim.values.mission import Site
 
 __all__ = ["PPField", "INT_WORDS", "REAL_WORDS", "read_pp", "read_pp_atmosphere", "STASH_ROLES"]
 

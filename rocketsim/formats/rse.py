@@ -43,7 +43,7 @@ from rocketsim.formats.motor_curve import (
     parse_number,
     read_motor_bytes,
 )
-from rocketsim.rocket.motor import Motor
+from rocketsim.values.motor import Motor
 
 #: Factor from each .rse attribute's file unit to SI.
 RSE_UNITS: dict[str, float] = {

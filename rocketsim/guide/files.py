@@ -15,7 +15,8 @@ import numpy as np
 from rocketsim.guide.rows import GuideRow
 from rocketsim.guide.runner import GuideResult
 from rocketsim.output import plot_style as ps
-from rocketsim.output.atomic import atomic_write_text, save_figure
+from rocketsim.atomic import atomic_write_text
+from rocketsim.output.figure_file import save_figure
 
 #: guide.csv's header (units in the names); warnings and notes are ``;``-separated codes.
 CSV_COLUMNS: tuple[str, ...] = (

@@ -29,10 +29,10 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from rocketsim.errors import InputError
-from rocketsim.mission.model import Mission, Stage
-from rocketsim.rocket import geometry
-from rocketsim.rocket import parts as p
-from rocketsim.rocket.motor import Motor, MotorMount
+from rocketsim.values.mission import Mission, Stage
+from rocketsim.body import geometry
+from rocketsim.values import parts as p
+from rocketsim.values.motor import Motor, MotorMount
 from rocketsim.warning import FlightWarning
 
 #: With ``--diameter``: a motor within this many mm of it fits (as ``rocketsim motors``).

@@ -18,7 +18,7 @@ from rocketsim.flight.events import EventKind
 from rocketsim.flight.headline import coast_apogee_time, rail_exit_margin, thrust_to_weight
 from rocketsim.flight.safety import SAFETY_CODES
 from rocketsim.formats.motor_delays import parse_delays
-from rocketsim.rocket.motor import Motor, MotorMount
+from rocketsim.values.motor import Motor, MotorMount
 from rocketsim.warning import FlightWarning
 
 #: Standard gravity, m/s² (the weight in the thrust-to-weight ratio).

@@ -26,7 +26,7 @@ from rocketsim.flight.fly import PreparedMission, fly, mission_atmosphere, prepa
 from rocketsim.formats.motor_index import MotorEntry
 from rocketsim.guide.mount import Mount, find_mount, fits, guided_stage, placement_notes, placement_problem, with_motor
 from rocketsim.guide.rows import GuideRow, row_of_flight, sort_rows
-from rocketsim.mission.model import Mission
+from rocketsim.values.mission import Mission
 from rocketsim.monte.pools import ForkPool, chunk_indices, interrupted_by
 from rocketsim.monte.runner import default_jobs
 from rocketsim.rocket.configuration import single_stage_configuration
@@ -111,7 +111,7 @@ class GuideJob:
 
     def row(self, number: int) -> GuideRow:
         """The row of motor ``number`` (an index into ``entries``)."""
-        from rocketsim.rocket.motor_library import load_entry
+        from rocketsim.motors.library import load_entry
 
         entry = self.entries[number]
         base = GuideRow(entry.file, entry.manufacturer, entry.designation or entry.code, entry.code,
@@ -166,7 +166,7 @@ def run_guide(
     """
     mount = find_mount(mission, selection.diameter_mm)
     if entries is None:
-        from rocketsim.rocket.motor_library import catalogue
+        from rocketsim.motors.library import catalogue
 
         entries = catalogue().entries
     chosen = candidates(entries, mount, selection)

@@ -13,10 +13,10 @@ from dataclasses import replace
 
 from rocketsim.errors import Problem
 from rocketsim.mission import schema as s
-from rocketsim.mission.model import Stage
-from rocketsim.rocket import geometry
-from rocketsim.rocket import parts as p
-from rocketsim.rocket.motor import MotorMount
+from rocketsim.values.mission import Stage
+from rocketsim.body import geometry
+from rocketsim.values import parts as p
+from rocketsim.values.motor import MotorMount
 from rocketsim.warning import FlightWarning
 
 #: Slack for positions typed to the millimetre (m).
@@ -238,7 +238,7 @@ def design_warnings(stages: list[Stage] | tuple[Stage, ...], prefix: list[str] |
 def _delay_warnings(mount: MotorMount, key: str) -> list[FlightWarning]:
     """An ejection delay the motor's file does not list (``ejection_delay``): some motors'
     delays are set in the field (Cesaroni, AeroTech RMS), so it is a warning, not an error."""
-    from rocketsim.rocket.motor_library import available_delays, is_plugged
+    from rocketsim.motors.library import available_delays, is_plugged
 
     delay = mount.ejection_delay
     if delay is None:

@@ -258,7 +258,7 @@ def _model_default(model: type[BaseModel], key: str) -> str | None:
     """What an absent ``[monte]`` σ means: the uncertainty model's default (manual Table 4)."""
     if model is not getattr(s, "MonteSchema", None):
         return None
-    from rocketsim.monte.uncertainty import DEFAULTS
+    from rocketsim.values.uncertainty import DEFAULTS
 
     return f"{DEFAULTS[key]:g} (manual Table 4)" if key in DEFAULTS else None
 
@@ -420,7 +420,7 @@ def default_path() -> Path:
 
 def write_reference(path: Path | None = None) -> Path:
     """Write the reference (atomically) to ``path`` (default :func:`default_path`); returns it."""
-    from rocketsim.output.atomic import atomic_write_text
+    from rocketsim.atomic import atomic_write_text
 
     target = path or default_path()
     target.parent.mkdir(parents=True, exist_ok=True)

@@ -1,4 +1,4 @@
-"""Load a mission TOML file into the validated :class:`~rocketsim.mission.model.Mission`.
+"""Load a mission TOML file into the validated :class:`~rocketsim.values.mission.Mission`.
 
 Three passes, each collecting every problem before raising one
 :class:`~rocketsim.errors.InputError`: TOML syntax, the schema (types, ranges, unknown
@@ -19,9 +19,9 @@ from pydantic import BaseModel, ValidationError
 from rocketsim.errors import InputError, Problem
 from rocketsim.mission import schema as s
 from rocketsim.mission.checks import design_warnings, physics_problems
-from rocketsim.mission.errors import validation_problems
+from rocketsim.mission.problems import validation_problems
 from rocketsim.mission.plausibility import suspect_input_warnings
-from rocketsim.mission.model import (
+from rocketsim.values.mission import (
     AtmosphereSpec,
     ConstantWind,
     Launch,

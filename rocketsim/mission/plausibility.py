@@ -18,7 +18,7 @@ and their thresholds, with why each bound is where it is:
   (sorted by position) must meet: the next part starts where the previous one ends. 2 mm
   is the slack for positions typed to the millimetre. A part lying wholly over the aft end
   of the one before (a boattail drawn over a tube's last centimetres, the toolbox's
-  convention, :mod:`rocketsim.rocket.geometry`) is an overlay, not an overlap. Between
+  convention, :mod:`rocketsim.body.geometry`) is an overlay, not an overlap. Between
   stages on the axis the lower stage must start at or ahead of the upper one's aft end: it
   may reach over it (an interstage, a dart's boattail inside the booster), not leave a gap.
   Side boosters and pods are bodies of their own (their parts lie on their own axes): each
@@ -65,9 +65,9 @@ from typing import Iterable
 
 import numpy as np
 
-from rocketsim.mission.model import Stage
-from rocketsim.rocket import geometry
-from rocketsim.rocket import parts as p
+from rocketsim.values.mission import Stage
+from rocketsim.body import geometry
+from rocketsim.values import parts as p
 from rocketsim.warning import FlightWarning
 
 CODE = "suspect_input"
@@ -149,7 +149,7 @@ def _joint_warnings(indexed: list[tuple[str, int, p.Part]]) -> list[FlightWarnin
     """Gaps, overlaps and diameter mismatches between consecutive body parts of one stage
     (or one side booster). A part lying wholly over the aft end of the one before (a
     boattail drawn over a tube's last centimetres, the toolbox's convention, see
-    :mod:`rocketsim.rocket.geometry`) is an overlay, not an overlap."""
+    :mod:`rocketsim.body.geometry`) is an overlay, not an overlap."""
     body = sorted(((w, i, q) for w, i, q in indexed if _is_body(q)), key=lambda t: t[2].position)
     out: list[FlightWarning] = []
     if not body:

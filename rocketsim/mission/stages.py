@@ -1,7 +1,7 @@
 """Build the stages of a mission from its validated schema (DESIGN §2, §2.1, §2.2).
 
 The loader calls :func:`build_stages` after the schema has passed. It turns each
-``[rocket]`` / ``[[stages]]`` table into a :class:`~rocketsim.mission.model.Stage`:
+``[rocket]`` / ``[[stages]]`` table into a :class:`~rocketsim.values.mission.Stage`:
 parts (finish names resolved to roughness heights, fin outlines reduced to their
 equivalent trapezoid, streamer and parachute drag areas), motor mounts with their
 ignition events (the toolbox's ``[staging]`` table turned into the booster's separation
@@ -19,10 +19,10 @@ from pydantic import BaseModel
 
 from rocketsim.errors import InputError, Problem
 from rocketsim.mission import schema as s
-from rocketsim.mission.model import DEFAULT_FINISH_M, AeroOverrides, MassOverrides, PodSet, Recovery, Separation, Stage
-from rocketsim.rocket import geometry
-from rocketsim.rocket import parts as p
-from rocketsim.rocket.motor import Ignition, MotorMount
+from rocketsim.values.mission import DEFAULT_FINISH_M, AeroOverrides, MassOverrides, PodSet, Recovery, Separation, Stage
+from rocketsim.body import geometry
+from rocketsim.values import parts as p
+from rocketsim.values.motor import Ignition, MotorMount
 
 #: An ejection charge that never fires (a plugged motor), s.
 PLUGGED = float("inf")
@@ -287,7 +287,7 @@ def _recovery_problems(stages: list[Stage], prefix: list[str], source: str) -> l
 
 def resolve_motor(name: str | None, file: Path | None, base_dir: Path):
     """A motor by name (shipped motors/, or a motors/ folder beside the mission) or file."""
-    from rocketsim.rocket.motor_library import find_motor, load_motor_file
+    from rocketsim.motors.library import find_motor, load_motor_file
 
     if file is not None:
         if not file.is_file():

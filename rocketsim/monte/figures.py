@@ -1,6 +1,6 @@
 """Monte Carlo figures (manual Figs. 3–8): nominal path with the landing ellipses, landing
 scatter with the ellipses, apogee histogram. Each function returns a
-:class:`matplotlib.figure.Figure` (never shown; ``rocketsim.output.atomic.save_figure``
+:class:`matplotlib.figure.Figure` (never shown; ``rocketsim.output.figure_file.save_figure``
 writes it). Metres east / north (/ up) from the pad.
 
 Colours: a single rocket's 1σ ellipse red and 2σ green (as the manual), the 95 % one

@@ -13,10 +13,14 @@ import queue
 import signal
 import time
 from collections.abc import Iterator, Sequence
-from typing import TYPE_CHECKING
+from typing import Any, Protocol
 
-if TYPE_CHECKING:  # the job type only: the runner imports this module
-    from rocketsim.monte.runner import RunJob
+
+class RunJob(Protocol):
+    """What a pool runs: ``run(index)`` flies run ``index`` and returns its row (the Monte
+    Carlo's :class:`rocketsim.monte.runner.RunJob`, the guide's motor job)."""
+
+    def run(self, index: int) -> Any: ...
 
 
 def chunk_indices(indices: Sequence[int], jobs: int, chunk_size: int | None) -> list[list[int]]:

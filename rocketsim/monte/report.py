@@ -10,12 +10,13 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from rocketsim.mission.model import Mission
+from rocketsim.values.mission import Mission
 from rocketsim.monte.kml import landing_kml
 from rocketsim.monte.accumulate import SafeArea
 from rocketsim.monte.runner import StreamedRuns
 from rocketsim.monte.statistics import accumulate, statistics_from, summary_from
-from rocketsim.output.atomic import atomic_write_text, save_figure
+from rocketsim.atomic import atomic_write_text
+from rocketsim.output.figure_file import save_figure
 from rocketsim.output.run_files import run_jobs
 
 

@@ -25,7 +25,7 @@ import numpy as np
 from rocketsim.errors import InputError, Problem
 from rocketsim.flight.fly import PreparedMission
 from rocketsim.monte.uncertainty import DEFAULTS, UncertaintyModel
-from rocketsim.output.atomic import atomic_write_text
+from rocketsim.atomic import atomic_write_text
 
 FORMAT = 1
 _HINT = "resume with the same settings or run without --resume"

@@ -29,7 +29,7 @@ from typing import IO, NamedTuple
 import numpy as np
 
 from rocketsim.errors import InputError
-from rocketsim.output.atomic import atomic_open
+from rocketsim.atomic import atomic_open
 
 
 def csv_line(fields: Sequence[str]) -> str:

@@ -53,22 +53,9 @@ import numpy as np
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.errors import InputError
 from rocketsim.flight.inputs import Perturbation
-from rocketsim.mission.model import Mission
+from rocketsim.values.mission import Mission
+from rocketsim.values.uncertainty import DEFAULTS, PROBABILITIES
 from rocketsim.monte.wind import N_WEIGHTS, WindProcess, basis_matrix, check_mu, check_sigma, default_sigma, perturbed_atmosphere, read_matrix_csv
-
-#: The scalar standard deviations and their defaults (manual Table 4 / CRS Uncertainty.xml).
-DEFAULTS: dict[str, float] = {
-    "cd_mult": 0.2,
-    "cn_mult": 0.1,
-    "cp_mult": 0.1,
-    "cdd_mult": 0.1,
-    "cdp_mult": 0.1,
-    "thrust": 0.01,
-    "declination": 1.0,
-    "wind_scale": 1.0,
-}
-#: Failure probabilities (0: off).
-PROBABILITIES: tuple[str, ...] = ("ignition_failure", "ejection_failure")
 
 _MAX_REJECTIONS = 10_000
 

@@ -1,7 +1,7 @@
 """``rocketsim info -o DIR`` files: aero.csv, aero.png and the toolbox's INTAB1–3 CSVs.
 
 Per configuration (DESIGN §3): ``aero.csv`` (columns
-:data:`rocketsim.rocket.report.AERO_COLUMNS`), ``aero.png``
+:data:`rocketsim.rocket.description.AERO_COLUMNS`), ``aero.png``
 (:func:`rocketsim.output.aero_plot.aero_figure`), ``intab1.csv`` (the time table),
 ``intab2.csv`` (DATCOM Cd against α and Reynolds number) and ``intab3.csv`` (CNα, Xcp),
 headers with units. A staged mission has several configurations; each file then carries
@@ -15,7 +15,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from rocketsim.output.atomic import atomic_open, save_figure
+from rocketsim.atomic import atomic_open
+from rocketsim.output.figure_file import save_figure
 
 
 def _number(value: float) -> str:

@@ -27,7 +27,7 @@ _DRAG_LINES = (
 
 
 def aero_figure(curve: Mapping[str, Sequence[float]], title: str, reference_diameter_m: float) -> Figure:
-    """The figure of one configuration's ``curve`` (rocketsim.rocket.report.aero_curve)."""
+    """The figure of one configuration's ``curve`` (rocketsim.rocket.description.aero_curve)."""
     fig = new_figure((7.5, 7.2))
     top, bottom = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [3, 2], "hspace": 0.08})
     mach = list(curve["mach"])

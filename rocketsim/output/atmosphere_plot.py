@@ -12,11 +12,11 @@ The pad is a horizontal line in every panel, the ground below it shaded. The ver
 part of the table: by default from just below the pad (4 % of the range) up to :data:`DEFAULT_TOP_M` ASL, or
 to the top of the source's own data when that is lower (``source_top_m``: a weather source
 ends at a few km, and the rows above it are the ISA continuation of
-``rocketsim.atmosphere.build``, marked by a dashed line when inside the range), but always
+``rocketsim.mission.atmosphere``, marked by a dashed line when inside the range), but always
 at least :data:`MIN_SPAN_M` above the pad. ``top_m`` overrides it.
 
 The figure is a :class:`matplotlib.figure.Figure` made without pyplot (STYLE §10); save it
-with :func:`rocketsim.output.atomic.save_figure`.
+with :func:`rocketsim.output.figure_file.save_figure`.
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Callable
 
 from rocketsim.flight.summary import flight_summary
-from rocketsim.output.atomic import atomic_write_text
+from rocketsim.atomic import atomic_write_text
 from rocketsim.output.tables import ascent_table, descent_table, flight_variables, write_csv
 
 FIGURE_DPI = 150
@@ -56,7 +56,7 @@ def write_trajectory_png(result, path: str | os.PathLike[str], target: tuple[flo
     """Render ``trajectory.png`` of ``result`` to ``path`` atomically."""
     # matplotlib (with mplot3d) is imported here, when a plot is drawn: it is the largest
     # import of a ``rocketsim fly`` process.
-    from rocketsim.output.atomic import save_figure
+    from rocketsim.output.figure_file import save_figure
     from rocketsim.output.plots import trajectory_figure
 
     return save_figure(trajectory_figure(result, target=target), path, dpi=FIGURE_DPI)

@@ -2,7 +2,7 @@
 
 Written by ``fly`` when the site has a latitude and longitude. Positions east/north of the
 pad become latitude/longitude through the same WGS-84 tangent plane as the Monte Carlo's
-``landing.kml`` (:mod:`rocketsim.monte.kml`, whose styles and placemarks this reuses), so
+``landing.kml`` (:mod:`rocketsim.monte.kml`; both are built from :mod:`rocketsim.output.kml`), so
 the two files agree; heights are above mean sea level (the pad's altitude plus the
 flight's height above the pad, KML ``absolute`` altitude mode).
 """
@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from rocketsim.flight.events import EventKind
-from rocketsim.monte.kml import _STAGE_COLOURS, _placemark, _style, kml_document, to_lat_lon
-from rocketsim.output.atomic import atomic_write_text
+from rocketsim.output.kml import STAGE_COLOURS, add_placemark, add_style, kml_document, to_lat_lon
+from rocketsim.atomic import atomic_write_text
 
 #: At most this many points per configuration's path (KML viewers slow down on more).
 MAX_POINTS = 2000
@@ -44,10 +44,10 @@ def flight_kml(result, title: str) -> str | None:
     root, doc = kml_document(f"{title}: flight path",
                              "Simulated flight path (heights above mean sea level) and landing points.")
     for k, leg in enumerate(result.legs):
-        colour = _STAGE_COLOURS[k % len(_STAGE_COLOURS)]
-        _style(doc, f"path_{k}", line=colour)
-        _style(doc, f"land_{k}", icon=colour, scale=0.8)
-    _placemark(doc, "launch pad", "pad", site.latitude, site.longitude)
+        colour = STAGE_COLOURS[k % len(STAGE_COLOURS)]
+        add_style(doc, f"path_{k}", line=colour)
+        add_style(doc, f"land_{k}", icon=colour, scale=0.8)
+    add_placemark(doc, "launch pad", "pad", site.latitude, site.longitude)
     for k, leg in enumerate(result.legs):
         xyz = _path(leg)
         if len(xyz) < 2:
@@ -66,7 +66,7 @@ def flight_kml(result, title: str) -> str | None:
             continue
         lat, lon = to_lat_lon(np.array([ground.position[0]]), np.array([ground.position[1]]),
                               site.latitude, site.longitude, site.altitude)
-        _placemark(doc, "landing" if leg.name == "main" else f"{leg.name} landing", f"land_{k}",
+        add_placemark(doc, "landing" if leg.name == "main" else f"{leg.name} landing", f"land_{k}",
                    float(lat[0]), float(lon[0]))
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"

@@ -384,7 +384,7 @@ def write_flight_png(data, path: str | os.PathLike[str], dpi: int = FLIGHT_PNG_D
     atomically. The layout is fixed (labels were placed against it), so the figure is
     rendered as laid out, without a second "tight" layout pass (which would cost a second
     full draw)."""
-    from rocketsim.output.atomic import atomic_write_bytes
+    from rocketsim.atomic import atomic_write_bytes
     from rocketsim.output.tight_png import PNG_COMPRESS_LEVEL
 
     fig = flight_figure(data)

@@ -42,7 +42,7 @@ from typing import Any
 
 from rocketsim.filehash import file_sha256
 from rocketsim.errors import InputError
-from rocketsim.output.atomic import atomic_write_text
+from rocketsim.atomic import atomic_write_text
 
 try:  # POSIX advisory locks; absent on Windows
     import fcntl

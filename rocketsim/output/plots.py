@@ -1,7 +1,7 @@
 """The 3-D flight-path plot (manual Fig. 1 single stage, Fig. 2 two stages).
 
 ``trajectory_figure`` returns a :class:`matplotlib.figure.Figure` and never shows it;
-:func:`rocketsim.output.atomic.save_figure` writes it. Axes are metres east / north / up
+:func:`rocketsim.output.figure_file.save_figure` writes it. Axes are metres east / north / up
 from the pad with one scale on all three.
 """
 

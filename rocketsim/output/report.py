@@ -12,7 +12,7 @@ the atmosphere, and the run's figures.
 Numbers come from the command's summary dict (the one written to ``summary.json``)
 through :mod:`rocketsim.output.result_rows`, so the page and the JSON cannot disagree;
 each results cell carries its summary key and exact value as ``data-key`` /
-``data-value`` attributes. The rocket's figures are :func:`rocketsim.rocket.report.
+``data-value`` attributes. The rocket's figures are :func:`rocketsim.rocket.description.
 configuration_report` (what ``rocketsim info`` shows).
 
 The page is rendered with jinja2 with autoescaping on: a mission name (user text) such as
@@ -221,7 +221,7 @@ def report_context(
 
     ``command`` is ``fly``, ``monte`` or ``deliver``; ``summary`` its summary dict (for
     ``monte``, the Monte Carlo summary; pass the nominal flight's warnings as
-    ``extra_warnings``); ``mission`` the loaded :class:`~rocketsim.mission.model.Mission`;
+    ``extra_warnings``); ``mission`` the loaded :class:`~rocketsim.values.mission.Mission`;
     ``configurations`` the ``configuration_report`` dict of each configuration flown;
     ``figures`` the PNG files to embed, in order. The mission file's SHA-256 is read from
     ``mission.path`` unless given.
@@ -330,7 +330,7 @@ def embed_figures(page: str, figure_files: Iterable[str | os.PathLike[str]]) -> 
 def write_report(path: str | os.PathLike[str], context: Mapping[str, Any], page: str | None = None) -> Path:
     """Write the page of ``context`` to ``path`` atomically; ``page``: one rendered ahead
     with placeholders, whose figures are embedded now."""
-    from rocketsim.output.atomic import atomic_write_text
+    from rocketsim.atomic import atomic_write_text
 
     html = render_report(context) if page is None else embed_figures(page, context.get("figure_files", ()))
     return atomic_write_text(path, html)
@@ -341,7 +341,7 @@ def configuration_reports(result) -> list[dict[str, Any]]:
     in flight order); a staged flight's in the states each flew in, timed by the flight
     itself (the stack from the rail to its separation, each separated one from the start of
     its own leg)."""
-    from rocketsim.rocket.report import configuration_report
+    from rocketsim.rocket.description import configuration_report
 
     spans = _flown_spans(result) if getattr(result, "is_staged", False) else {}
     seen: set[int] = set()

@@ -17,7 +17,7 @@ import numpy as np
 from rocketsim.flight import layout as d
 from rocketsim.flight.legs import Leg
 from rocketsim.flight.phases import Segment
-from rocketsim.output.atomic import atomic_open
+from rocketsim.atomic import atomic_open
 
 ASCENT_HEADERS: tuple[str, ...] = (
     "time_s", "x_m", "y_m", "z_m", "q0", "q1", "q2", "q3",

@@ -20,13 +20,13 @@ import numpy as np
 from rocketsim.aero.barrowman import BarrowmanResult, barrowman
 from rocketsim.aero.buildup.tables import AeroTables
 from rocketsim.aero.datcom import DragTable, drag_table
-from rocketsim.mission.model import AeroOverrides, MassOverrides, Mission, Recovery
-from rocketsim.rocket import geometry
-from rocketsim.rocket.mass import MassProperties, airframe_mass_properties
-from rocketsim.mission.model import DEFAULT_FINISH_M
-from rocketsim.rocket.motor import MotorMount
-from rocketsim.rocket.parts import Parachute, Part, RecoveryDevice, Streamer
-from rocketsim.rocket.timetable import LitMotor, TimeTable, merged_time_table, motor_instances
+from rocketsim.values.mission import AeroOverrides, MassOverrides, Mission, Recovery
+from rocketsim.body import geometry
+from rocketsim.body.mass import MassProperties, airframe_mass_properties
+from rocketsim.values.mission import DEFAULT_FINISH_M
+from rocketsim.values.motor import MotorMount
+from rocketsim.values.parts import Parachute, Part, RecoveryDevice, Streamer
+from rocketsim.body.timetable import LitMotor, TimeTable, merged_time_table, motor_instances
 
 
 @dataclass(frozen=True, eq=False)
@@ -248,7 +248,7 @@ def single_stage_configuration(mission: Mission) -> Configuration:
     stage = mission.stages[0]
     lit = lit_motors(mission, {}, [0])
     if stage.pods:
-        from rocketsim.rocket.pods import pod_bodies, with_pods
+        from rocketsim.body.pods import pod_bodies, with_pods
 
         m = with_pods(airframe_mass_properties(stage.parts, stage.overrides), stage.pods)
         return build_configuration(stage.name, stage.parts, lit, stage.aero, MassOverrides(m.mass, m.cg, m.ixx, m.izz),

@@ -19,9 +19,9 @@ import math
 from collections.abc import Collection
 from dataclasses import replace
 
-from rocketsim.mission.model import Mission
-from rocketsim.rocket.motor import MotorMount
-from rocketsim.rocket.timetable import LitMotor
+from rocketsim.values.mission import Mission
+from rocketsim.values.motor import MotorMount
+from rocketsim.body.timetable import LitMotor
 
 INF = math.inf
 

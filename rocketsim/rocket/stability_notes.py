@@ -20,7 +20,7 @@ from typing import Any
 
 def stability_notes(mission, reports: Sequence[Mapping[str, Any]]) -> list[list[str]]:
     """The warning lines of each configuration report (``configuration_report`` dicts, in
-    :func:`rocketsim.rocket.report.mission_configurations` order: the rail's first)."""
+    :func:`rocketsim.rocket.description.mission_configurations` order: the rail's first)."""
     limit = float(getattr(getattr(mission, "safety", None), "min_static_margin", 1.0))
     lower = {st.name for st in mission.stages[1:]} if getattr(mission, "is_staged", False) else set()
     out: list[list[str]] = []

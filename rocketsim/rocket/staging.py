@@ -34,14 +34,14 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from rocketsim.mission.model import AeroOverrides, MassOverrides, Mission, Recovery
-from rocketsim.rocket import geometry
+from rocketsim.values.mission import AeroOverrides, MassOverrides, Mission, Recovery
+from rocketsim.body import geometry
 from rocketsim.rocket.configuration import Configuration, build_configuration
 from rocketsim.rocket.ignition import lit_motors, separation_plan
-from rocketsim.rocket.mass import MassProperties, airframe_mass_properties, part_inertia
-from rocketsim.rocket.motor import MotorMount
-from rocketsim.rocket.parts import Cylinder, FinSet, Parachute, Part, PointMass, Streamer
-from rocketsim.rocket.pods import combine_mass, pod_bodies, set_mass, with_pods
+from rocketsim.body.mass import MassProperties, airframe_mass_properties, part_inertia
+from rocketsim.values.motor import MotorMount
+from rocketsim.values.parts import Cylinder, FinSet, Parachute, Part, PointMass, Streamer
+from rocketsim.body.pods import combine_mass, pod_bodies, set_mass, with_pods
 
 _COVER_TOLERANCE_M = 1e-6
 
@@ -93,7 +93,7 @@ def _cylinder_mass(cylinder: Cylinder) -> MassProperties:
 
 
 def side_booster_mass(stage) -> MassProperties:
-    """The mass properties of a set of side boosters (:func:`rocketsim.rocket.pods.set_mass`)."""
+    """The mass properties of a set of side boosters (:func:`rocketsim.body.pods.set_mass`)."""
     return set_mass(stage.parts, stage.overrides, stage.count, stage.radial_position)
 
 

@@ -7,7 +7,7 @@
 
 from __future__ import annotations
 
-from rocketsim.rocket.parts import FinSet, LaunchLug, Nose, RailButton, Transition, Tube, TubeFins  # noqa: F401
+from rocketsim.values.parts import FinSet, LaunchLug, Nose, RailButton, Transition, Tube, TubeFins  # noqa: F401
 
 #: 20 °C sea-level air, the conditions of the OpenRocket tables (README): ν = μ/ρ with
 #: Sutherland's μ(293.15 K) = 1.8134e-5 Pa·s and ρ = 101325/(287.05·293.15) = 1.2041 kg/m³.

@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rocketsim.aero.barrowman import barrowman, fin_cna_xcp, nose_cp_fraction, transition_cna_xcp
-from rocketsim.rocket.geometry import nose_profile_radius
-from rocketsim.rocket.parts import FinSet, Nose, Tube
+from rocketsim.body.geometry import nose_profile_radius
+from rocketsim.values.parts import FinSet, Nose, Tube
 
 
 def test_simple_rocket_by_hand() -> None:

@@ -17,7 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rocketsim.aero.buildup import Nozzle, aero_tables, axial_drag_factor
-from rocketsim.rocket import geometry
+from rocketsim.body import geometry
 from buildup_rockets import FinSet, LaunchLug, Nose, RailButton, Transition, Tube, clv2_openrocket, simple_k660
 
 

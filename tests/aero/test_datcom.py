@@ -19,7 +19,7 @@ from rocketsim.aero.datcom import (
     skin_friction,
     zero_alpha_drag,
 )
-from rocketsim.rocket.parts import FinSet, Nose, Tube
+from rocketsim.values.parts import FinSet, Nose, Tube
 
 # Cone L_N 0.3 Ø 0.1, tube to L_B = 1.3 m, 4 fins ending flush with the tail (L_T = 1.3).
 PARTS = (

@@ -97,7 +97,7 @@ def test_missing_file_is_input_error(tmp_path: Path) -> None:
 def test_writer_is_atomic(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     target = tmp_path / "t.csv"
     target.write_text("old\n")
-    import rocketsim.output.atomic as atomic  # the writer goes through the shared atomic writer
+    import rocketsim.atomic as atomic  # the writer goes through the shared atomic writer
 
     def boom(src: str, dst: str) -> None:
         raise OSError("disk full")

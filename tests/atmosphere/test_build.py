@@ -9,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from rocketsim.atmosphere.build import BUILDERS, build_atmosphere, extend_table
+from rocketsim.mission.atmosphere import BUILDERS, build_atmosphere, extend_table
 from rocketsim.atmosphere.isa import isa
 from rocketsim.errors import InputError
-from rocketsim.mission.model import AtmosphereSpec, ConstantWind, Site
+from rocketsim.values.mission import AtmosphereSpec, ConstantWind, Site
 
 KLOB1 = Path(__file__).resolve().parents[2] / "missions" / "atmospheres" / "klob1.csv"
 NW02 = KLOB1.with_name("wpNWsterly02.csv")

@@ -13,7 +13,7 @@ import pytest
 from rocketsim.atmosphere.isa import R_AIR, geometric_altitude, geopotential_altitude
 from rocketsim.errors import InputError
 from rocketsim.formats.era5 import read_era5
-from rocketsim.mission.model import Site
+from rocketsim.values.mission import Site
 
 OLD = "era5_oldcds_bella_lui_2020-02-22.nc"
 NEW = "era5_newcds_euroc_2025-10-12.nc"

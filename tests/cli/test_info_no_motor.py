@@ -14,7 +14,7 @@ import pytest
 from typer.testing import CliRunner
 
 from rocketsim.cli.main import app
-from rocketsim.mission.importer import import_rocksim
+from rocketsim.importers.design import import_rocksim
 
 ENV = {"COLUMNS": "200"}
 

@@ -158,7 +158,7 @@ def test_a_full_disk_is_exit_2_naming_the_folder_before_flying(tmp_path: Path, m
 
 
 def test_a_disk_filling_up_while_writing_names_the_file(tmp_path: Path, monkeypatch) -> None:
-    import rocketsim.output.atomic as atomic
+    import rocketsim.atomic as atomic
 
     if not Path("/proc/self/fd").is_dir():
         pytest.skip("needs /proc to tell which file is being written")
@@ -204,7 +204,7 @@ def test_a_read_only_folder_is_exit_2(tmp_path: Path, monkeypatch) -> None:
 
 
 def test_atmosphere_output_checked_before_reading_the_weather(tmp_path: Path, monkeypatch) -> None:
-    import rocketsim.atmosphere.build as build
+    import rocketsim.mission.atmosphere as build
 
     monkeypatch.setattr(build, "build_atmosphere_and_top", _never)
     blocker = tmp_path / "blocker"

@@ -117,7 +117,7 @@ def test_a_cut_era5_download_is_exit_2_naming_the_file(reference: Path, tmp_path
 
 def test_the_met_office_reader_refuses_a_cut_file(reference: Path, tmp_path: Path) -> None:
     from rocketsim.formats.metoffice import ROLE_STASH, read_metoffice
-    from rocketsim.mission.model import Site
+    from rocketsim.values.mission import Site
 
     cut = _cut(_copy(reference, tmp_path, "hybrid_height.nc"), 5000)  # NetCDF-4 (HDF5), 5 kB short
     files = {role: cut for role in ROLE_STASH if role != "orography"}

@@ -9,7 +9,7 @@ import pytest
 from typer.testing import CliRunner
 
 from rocketsim.cli.main import app
-from rocketsim.deliver.geodesy import latlon_to_local
+from rocketsim.flight.geodesy import latlon_to_local
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import fly
 from rocketsim.mission.loader import load_mission

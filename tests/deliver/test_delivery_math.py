@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from rocketsim.deliver.geodesy import WGS84_A, WGS84_F, latlon_to_local
+from rocketsim.flight.geodesy import WGS84_A, WGS84_F, latlon_to_local
 from rocketsim.deliver.linear import broyden_update, clip_to_disk, constrained_solve, rail_setting, tilt_vector
 
 

@@ -26,7 +26,7 @@ from rocketsim.flight.fly import fly
 from rocketsim.flight.summary import flight_summary
 from rocketsim.mission.loader import load_mission, parse_mission
 from rocketsim.output.result_rows import flight_table
-from rocketsim.rocket.report import configuration_report, mission_configurations
+from rocketsim.rocket.description import configuration_report, mission_configurations
 
 REPO = Path(__file__).resolve().parents[2]
 CAMDART = REPO / "missions" / "camdart.toml"

@@ -14,7 +14,7 @@ from rocketsim.aero.datcom import drag_table
 from rocketsim.atmosphere.isa import isa_table
 from rocketsim.atmosphere.table import with_constant_wind
 from rocketsim.flight.tables import atmosphere_at, zero_and_alpha
-from rocketsim.rocket.parts import FinSet, Nose, Tube
+from rocketsim.values.parts import FinSet, Nose, Tube
 
 PARTS = (Nose("ogive", 0.3, 0.08, 0.2, 0.0), Tube(1.2, 0.076, 0.08, 0.9, 0.3),
          FinSet(3, 0.15, 0.07, 0.06, 0.07, 0.004, 0.1, 1.35))

@@ -27,7 +27,7 @@ from rocketsim.flight.frames import axis_angle_quaternion, quaternion_to_matrix
 from rocketsim.flight.inputs import kernel_inputs, vacuum_like
 from rocketsim.flight.phases import rigid_body
 from rocketsim.mission.loader import parse_mission
-from rocketsim.mission.model import AeroOverrides, MassOverrides, Recovery
+from rocketsim.values.mission import AeroOverrides, MassOverrides, Recovery
 from rocketsim.rocket.configuration import build_configuration
 
 I_T, I_Z = 0.8, 0.3  # kg·m², transverse and roll inertia (overrides)

@@ -187,7 +187,7 @@ def test_openrocket_too_short_delay_is_early(reference: Path, design: str) -> No
     the deployment 0.6–0.8 s before apogee; simulation 5 (C6-7) opens after apogee. The
     optimum delay we report agrees with OpenRocket's stored one within 0.4 s (7 %: the two
     drag models differ by a few per cent)."""
-    from rocketsim.mission.importer import import_openrocket
+    from rocketsim.importers.design import import_openrocket
 
     ork = reference / "openrocket" / f"{design}.ork"
     short = fly(parse_mission(import_openrocket(ork, simulation=3).toml_text, "short.toml", REPO))
@@ -224,7 +224,7 @@ OPENROCKET_EXPECTED = {
 @pytest.mark.parametrize("design", sorted(OPENROCKET_EXPECTED))
 def test_openrocket_examples_warn_as_they_deserve(reference: Path, design: str) -> None:
     from rocketsim.cli.common import strict_exit
-    from rocketsim.mission.importer import import_openrocket
+    from rocketsim.importers.design import import_openrocket
 
     text = import_openrocket(reference / "openrocket" / f"{design}.ork").toml_text
     result = fly(parse_mission(text, f"{design}.toml", REPO))

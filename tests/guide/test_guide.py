@@ -24,9 +24,9 @@ from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import fly, prepare
 from rocketsim.guide import Selection, find_mount, run_guide
 from rocketsim.guide.rows import G0, nearest_delay
-from rocketsim.rocket.motor import initial_thrust_n
+from rocketsim.values.motor import initial_thrust_n
 from rocketsim.mission.loader import load_mission
-from rocketsim.rocket.motor_library import catalogue, find_entry, load_entry
+from rocketsim.motors.library import catalogue, find_entry, load_entry
 
 REPO = Path(__file__).resolve().parents[2]
 MISSION = REPO / "missions" / "clv2s1_k660.toml"

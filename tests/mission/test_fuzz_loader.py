@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 from rocketsim.errors import InputError
 from rocketsim.mission.loader import parse_mission
-from rocketsim.mission.model import Mission
+from rocketsim.values.mission import Mission
 
 REPO = Path(__file__).resolve().parents[2]
 BASE_PATH = REPO / "missions" / "clv2s1_k660.toml"

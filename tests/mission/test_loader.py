@@ -10,7 +10,7 @@ import pytest
 
 from rocketsim.errors import InputError
 from rocketsim.mission.loader import load_mission, parse_mission
-from rocketsim.rocket import parts as p
+from rocketsim.values import parts as p
 
 REPO = Path(__file__).resolve().parents[2]
 MISSIONS = sorted((REPO / "missions").glob("*.toml"))

@@ -75,7 +75,7 @@ def _ork_variants(reference: Path, design: str) -> list[dict]:
 
 @pytest.mark.parametrize("design", DESIGNS if (REFERENCE_DIR / "openrocket").is_dir() else [])
 def test_openrocket_designs_are_not_suspect(reference: Path, tmp_path: Path, design: str) -> None:
-    from rocketsim.mission.importer import import_openrocket
+    from rocketsim.importers.design import import_openrocket
 
     found = {}
     for options in _ork_variants(reference, design):
@@ -86,7 +86,7 @@ def test_openrocket_designs_are_not_suspect(reference: Path, tmp_path: Path, des
 
 @pytest.mark.parametrize("name", sorted(ROCKSIM_MOTORS))
 def test_rocksim_designs_are_not_suspect(reference: Path, tmp_path: Path, name: str) -> None:
-    from rocketsim.mission.importer import import_rocksim
+    from rocketsim.importers.design import import_rocksim
 
     text = import_rocksim(reference / "rocksim" / name, ROCKSIM_MOTORS[name]).toml_text
     found = _suspect(parse_mission(text, "imported.toml", tmp_path))

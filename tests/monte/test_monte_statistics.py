@@ -8,7 +8,8 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from rocketsim.monte.kml import landing_kml, to_lat_lon
+from rocketsim.monte.kml import landing_kml
+from rocketsim.output.kml import to_lat_lon
 from rocketsim.monte.statistics import ELLIPSE_SIGMAS, LegStatistics, ellipse_probability, ellipses, inside
 
 
@@ -64,7 +65,7 @@ def test_ellipse_label_names_the_sigma_and_probability():
 
 
 def test_kml_positions_invert_the_wgs84_tangent_plane_of_delivery():
-    from rocketsim.deliver.geodesy import latlon_to_local
+    from rocketsim.flight.geodesy import latlon_to_local
 
     east = np.array([0.0, 1000.0, -2500.0, 4000.0])
     north = np.array([0.0, -3000.0, 1500.0, 4000.0])

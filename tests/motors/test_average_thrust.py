@@ -13,8 +13,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 import pytest
 
-from rocketsim.rocket.motor import Motor, impulse_and_mass, standard_burn_window
-from rocketsim.rocket.motor_library import catalogue, find_motor, load_entry
+from rocketsim.values.motor import Motor, impulse_and_mass, standard_burn_window
+from rocketsim.motors.library import catalogue, find_motor, load_entry
 
 
 def _motor(t: list[float], f: list[float]) -> Motor:

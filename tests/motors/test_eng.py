@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from rocketsim.errors import InputError
 from rocketsim.formats.eng import ENG_UNITS, format_eng, parse_eng, read_eng, write_eng
 from rocketsim.formats.motor_curve import STEP_S
-from rocketsim.rocket.motor import Motor, impulse_and_mass
+from rocketsim.values.motor import Motor, impulse_and_mass
 
 
 def reference_table(reference: Path) -> dict[str, dict[str, float]]:

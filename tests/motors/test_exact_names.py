@@ -15,7 +15,7 @@ import pytest
 
 from rocketsim.errors import InputError
 from rocketsim.formats.motor_names import normalise
-from rocketsim.rocket.motor_library import catalogue, find_entry, suggest
+from rocketsim.motors.library import catalogue, find_entry, suggest
 
 
 @pytest.mark.parametrize(("name", "nearest"), [

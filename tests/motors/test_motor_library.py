@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 from rocketsim.errors import InputError
 from rocketsim.formats.eng import parse_eng, read_eng, write_eng
 from rocketsim.formats.motor_index import INDEX_NAME, LOOKUP_NAME, read_index, read_lookup
-from rocketsim.rocket.motor_library import (
+from rocketsim.motors.library import (
     MOTOR_PATH_ENV,
     available_delays,
     catalogue,

@@ -14,7 +14,7 @@ import pytest
 
 from rocketsim.errors import InputError
 from rocketsim.mission.loader import parse_mission
-from rocketsim.rocket.motor_library import MOTOR_PATH_ENV, find_motor
+from rocketsim.motors.library import MOTOR_PATH_ENV, find_motor
 
 G0 = 9.80665  # m/s², standard gravity
 

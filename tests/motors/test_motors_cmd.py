@@ -14,7 +14,7 @@ import pytest
 from typer.testing import CliRunner
 
 from rocketsim.cli.main import app
-from rocketsim.rocket.motor_library import MOTOR_PATH_ENV
+from rocketsim.motors.library import MOTOR_PATH_ENV
 
 ENV = {"COLUMNS": "200"}
 PNG = b"\x89PNG\r\n\x1a\n"

@@ -18,9 +18,9 @@ import pytest
 
 from ork_docs import document, inner_tube, mount, nose, simple, simulation, tube
 from rocketsim.errors import InputError
-from rocketsim.formats.ork import parse_ork_bytes
-from rocketsim.formats.ork_mission import build_mission
-from rocketsim.mission.importer import import_openrocket
+from rocketsim.importers.ork import parse_ork_bytes
+from rocketsim.importers.ork_mission import build_mission
+from rocketsim.importers.design import import_openrocket
 from rocketsim.mission.writer import mission_toml
 
 

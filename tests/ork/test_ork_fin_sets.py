@@ -21,10 +21,10 @@ import numpy as np
 import pytest
 
 from rocketsim.aero.buildup import aero_tables
-from rocketsim.formats.rkt import parse_rkt_bytes
-from rocketsim.mission.importer import import_openrocket
+from rocketsim.importers.rkt import parse_rkt_bytes
+from rocketsim.importers.design import import_openrocket
 from rocketsim.mission.loader import parse_mission
-from rocketsim.rocket.parts import FinSet
+from rocketsim.values.parts import FinSet
 
 R = 0.05        # body radius, m (d = 0.1 m: the reference diameter)
 BODY = 1.0      # body tube length, m, behind a 0.3 m nose: the tube ends at 1.3 m

@@ -19,8 +19,8 @@ from hypothesis import strategies as st
 
 from ork_docs import document, inner_tube, mount, nose, simple, tube
 from rocketsim.errors import InputError
-from rocketsim.formats.ork import parse_ork_bytes
-from rocketsim.formats.ork_mission import build_mission
+from rocketsim.importers.ork import parse_ork_bytes
+from rocketsim.importers.ork_mission import build_mission
 from rocketsim.mission.writer import mission_toml
 
 REAL = ["simple_model_rocket", "dual_parachute_deployment", "two_stage_high_power_rocket", "parallel_booster_staging",

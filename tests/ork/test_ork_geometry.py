@@ -17,11 +17,11 @@ import numpy as np
 import pytest
 
 from ork_docs import document, inner_tube, material, mount, nose, tube
-from rocketsim.formats.ork import parse_ork_bytes
-from rocketsim.formats.ork_mass import mass_items
-from rocketsim.formats.ork_mission import build_mission
-from rocketsim.formats.ork_shapes import Profile, section_volume, shape_radius
-from rocketsim.formats.ork_tree import Values, file_version
+from rocketsim.importers.ork import parse_ork_bytes
+from rocketsim.importers.ork_mass import mass_items
+from rocketsim.importers.ork_mission import build_mission
+from rocketsim.importers.ork_shapes import Profile, section_volume, shape_radius
+from rocketsim.importers.ork_tree import Values, file_version
 from rocketsim.mission.writer import mission_toml
 
 
@@ -124,7 +124,7 @@ def test_conical_shell_volume_by_hand() -> None:
 def test_shoulder_and_cap_volumes_by_hand() -> None:
     # An aft shoulder of radius 11.5 mm, 20 mm long, wall 2 mm, capped: a tube
     # π(r_o² − r_i²)·L_s plus a disc π r_i² · t_s at its end.
-    from rocketsim.formats.ork_shapes import Shoulder
+    from rocketsim.importers.ork_shapes import Shoulder
 
     base, _ = section_volume(Profile(0.0, 0.0125, 0.1, "conical"), 0.002, False)
     with_shoulder, _ = section_volume(Profile(0.0, 0.0125, 0.1, "conical"), 0.002, False,

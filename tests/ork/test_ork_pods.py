@@ -29,7 +29,7 @@ import pytest
 from ork_reference import document
 from rocketsim.flight.fly import fly, prepare
 from rocketsim.flight.summary import flight_summary
-from rocketsim.mission.importer import import_openrocket
+from rocketsim.importers.design import import_openrocket
 from rocketsim.mission.loader import parse_mission
 
 DATA = Path(__file__).parent / "data"
@@ -163,7 +163,7 @@ def test_pods_are_a_set_of_two_beside_the_body(hand) -> None:
         assert pod.count == 2
         # the pods rest on the 25 mm body: axes at 25 + 9.5 mm; their tails flush with the body's
         assert pod.radial_position == pytest.approx(0.0345, abs=1e-9), name
-        from rocketsim.rocket.parts import Nose, Tube
+        from rocketsim.values.parts import Nose, Tube
 
         (nose,) = [q for q in pod.parts if isinstance(q, Nose)]
         (tube,) = [q for q in pod.parts if isinstance(q, Tube)]

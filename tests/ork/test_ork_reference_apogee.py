@@ -23,7 +23,7 @@ from pathlib import Path
 import pytest
 
 from ork_reference import REFERENCE_DIR, reference_cases
-from rocketsim.mission.importer import import_openrocket
+from rocketsim.importers.design import import_openrocket
 from rocketsim.mission.loader import parse_mission
 
 CASES = reference_cases(REFERENCE_DIR)

@@ -19,9 +19,9 @@ from pathlib import Path
 import pytest
 
 from ork_reference import DESIGNS, REFERENCE_DIR, ROUNDING, reference_cases, stored_simulations
-from rocketsim.mission.importer import import_openrocket
+from rocketsim.importers.design import import_openrocket
 from rocketsim.mission.loader import parse_mission
-from rocketsim.rocket.mass import airframe_mass_properties
+from rocketsim.body.mass import airframe_mass_properties
 from rocketsim.rocket.staging import stage_airframe
 
 CASES = [s for s in reference_cases(REFERENCE_DIR) if s.mass is not None]

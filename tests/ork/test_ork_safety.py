@@ -22,11 +22,11 @@ from hypothesis import strategies as st
 
 from ork_docs import simple
 from rocketsim.errors import InputError
-from rocketsim.formats.ork import parse_ork_bytes
-from rocketsim.formats.ork_container import unpack
-from rocketsim.formats.ork_xml import MAX_XML_BYTES, safe_xml_root
-from rocketsim.formats.rkt import parse_rkt_bytes
-from rocketsim.mission.importer import import_design
+from rocketsim.importers.ork import parse_ork_bytes
+from rocketsim.importers.ork_container import unpack
+from rocketsim.importers.ork_xml import MAX_XML_BYTES, safe_xml_root
+from rocketsim.importers.rkt import parse_rkt_bytes
+from rocketsim.importers.design import import_design
 
 DESIGN = simple()
 

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from rocketsim.flight.fly import prepare
-from rocketsim.mission.importer import import_openrocket
+from rocketsim.importers.design import import_openrocket
 from rocketsim.mission.loader import parse_mission
 from rocketsim.rocket.staging import staged_configurations
 

@@ -9,7 +9,8 @@ import stat
 import pytest
 from matplotlib.figure import Figure
 
-from rocketsim.output.atomic import atomic_open, atomic_write_bytes, atomic_write_text, save_figure
+from rocketsim.atomic import atomic_open, atomic_write_bytes, atomic_write_text
+from rocketsim.output.figure_file import save_figure
 
 
 class Boom(RuntimeError):

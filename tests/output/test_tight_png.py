@@ -58,7 +58,7 @@ def test_save_figure_falls_back_to_the_tight_box(tmp_path) -> None:
     tight box grows the canvas instead)."""
     from PIL import Image
 
-    from rocketsim.output.atomic import save_figure
+    from rocketsim.output.figure_file import save_figure
 
     path = save_figure(_figure(spanning=True), tmp_path / "edge.png", dpi=100)
     width, height = Image.open(path).size

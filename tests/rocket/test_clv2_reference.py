@@ -13,11 +13,11 @@ import numpy as np
 import pytest
 
 from rocketsim.aero.barrowman import barrowman
-from rocketsim.rocket import geometry
-from rocketsim.rocket.mass import airframe_mass_properties
-from rocketsim.rocket.motor import Motor, MotorMount
-from rocketsim.rocket.parts import ConeTransition, FinSet, Nose, Parachute, PointMass, Tube
-from rocketsim.rocket.timetable import time_table
+from rocketsim.body import geometry
+from rocketsim.body.mass import airframe_mass_properties
+from rocketsim.values.motor import Motor, MotorMount
+from rocketsim.values.parts import ConeTransition, FinSet, Nose, Parachute, PointMass, Tube
+from rocketsim.body.timetable import time_table
 
 PARTS = (
     Nose("conical", 0.470, 0.075, 0.025537, 0.0),

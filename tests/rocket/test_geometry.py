@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from rocketsim.rocket import geometry as g
-from rocketsim.rocket.parts import ConeTransition, FinSet, Nose, Tube
+from rocketsim.body import geometry as g
+from rocketsim.values.parts import ConeTransition, FinSet, Nose, Tube
 
 # A simple rocket: 0.3 m cone (Ø 0.1), 1.0 m tube (OD 0.1), 0.1 m boattail 0.1 → 0.08,
 # fins (root 0.15) whose trailing edge reaches 0.05 m past the boattail's end.

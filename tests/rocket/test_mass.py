@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from rocketsim.mission.model import MassOverrides
-from rocketsim.rocket.mass import (
+from rocketsim.values.mission import MassOverrides
+from rocketsim.body.mass import (
     PartInertia,
     airframe_mass_properties,
     axi_com,
@@ -15,7 +15,7 @@ from rocketsim.rocket.mass import (
     part_inertia,
     roc_mom_inert,
 )
-from rocketsim.rocket.parts import ConeTransition, Cylinder, FinSet, Nose, Parachute, PointMass, Tube
+from rocketsim.values.parts import ConeTransition, Cylinder, FinSet, Nose, Parachute, PointMass, Tube
 
 
 def test_axi_com_by_hand() -> None:

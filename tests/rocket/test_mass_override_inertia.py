@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import pytest
 
-from rocketsim.mission.model import MassOverrides
-from rocketsim.rocket.mass import airframe_mass_properties
-from rocketsim.rocket.parts import Nose, PointMass, Tube
+from rocketsim.values.mission import MassOverrides
+from rocketsim.body.mass import airframe_mass_properties
+from rocketsim.values.parts import Nose, PointMass, Tube
 
 
 PARTS = (

@@ -7,9 +7,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from rocketsim.rocket.mass import MassProperties
-from rocketsim.rocket.motor import Motor, MotorMount, impulse_and_mass
-from rocketsim.rocket.timetable import COLUMNS, mass_flow, time_table
+from rocketsim.body.mass import MassProperties
+from rocketsim.values.motor import Motor, MotorMount, impulse_and_mass
+from rocketsim.body.timetable import COLUMNS, mass_flow, time_table
 
 AIRFRAME = MassProperties(mass=2.0, cg=0.8, ixx=0.5, izz=0.002)
 

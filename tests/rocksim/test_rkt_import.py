@@ -16,8 +16,8 @@ import pytest
 
 from rocketsim.aero.barrowman import barrowman
 from rocketsim.errors import InputError
-from rocketsim.mission.importer import import_rocksim
-from rocketsim.rocket.mass import airframe_mass_properties
+from rocketsim.importers.design import import_rocksim
+from rocketsim.body.mass import airframe_mass_properties
 
 GEOMETRY_FILES = [
     "BodyTubeChildrenTest.rkt", "FinsOnTransitions.rkt", "PodFins.rkt", "PodTest.rkt",

@@ -17,10 +17,10 @@ from pathlib import Path
 import pytest
 
 from rocketsim.flight.fly import prepare
-from rocketsim.formats.rkt import parse_rkt_bytes
-from rocketsim.mission.importer import import_rocksim
+from rocketsim.importers.rkt import parse_rkt_bytes
+from rocketsim.importers.design import import_rocksim
 from rocketsim.mission.loader import parse_mission
-from rocketsim.rocket.parts import Nose, PointMass, Tube
+from rocketsim.values.parts import Nose, PointMass, Tube
 
 NOSE = ("<NoseCone><Name>n</Name><Len>300</Len><BaseDia>100</BaseDia><ShapeCode>1</ShapeCode>"
         "<CalcMass>200</CalcMass><CalcCG>180</CalcCG></NoseCone>")

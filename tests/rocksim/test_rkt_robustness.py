@@ -11,8 +11,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from rocketsim.errors import InputError
-from rocketsim.formats.rkt import parse_rkt_bytes
-from rocketsim.mission.importer import import_rocksim
+from rocketsim.importers.rkt import parse_rkt_bytes
+from rocketsim.importers.design import import_rocksim
 
 REAL = ["BodyTubeChildrenTest.rkt", "FinsOnTransitions.rkt", "PodTest.rkt", "TubeFins1.rkt", "rocksimTestRocket2.rkt"]
 
@@ -257,7 +257,7 @@ def test_rocksim_in_other_encodings_and_containers_imports(reference: Path, tmp_
     import codecs
     import zipfile
 
-    from rocketsim.mission.importer import import_design
+    from rocketsim.importers.design import import_design
 
     source = reference / "rocksim" / "TubeFins1.rkt"
     plain = import_design(source, motor="Estes C6")

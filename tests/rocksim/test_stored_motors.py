@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from rocketsim.mission.importer import import_design, import_rocksim
-from rocketsim.rocket.motor_library import find_entry
+from rocketsim.importers.design import import_design, import_rocksim
+from rocketsim.motors.library import find_entry
 
 
 def _mission_motor_names(toml: str) -> list[str]:

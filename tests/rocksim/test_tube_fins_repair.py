@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-from rocketsim.mission.importer import import_rocksim
+from rocketsim.importers.design import import_rocksim
 from rocketsim.mission.loader import parse_mission
 
 ROCKSIM_APOGEE_M = 134.44

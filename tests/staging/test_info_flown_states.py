@@ -29,7 +29,7 @@ from rocketsim.cli.main import app
 from rocketsim.mission.loader import load_mission, parse_mission
 from rocketsim.output.result_rows import rocket_table
 from rocketsim.rocket.flown_states import assumed_plan
-from rocketsim.rocket.report import mission_report
+from rocketsim.rocket.description import mission_report
 
 REPO = Path(__file__).resolve().parents[2]
 CAMDART = REPO / "missions" / "camdart.toml"

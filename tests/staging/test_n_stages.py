@@ -169,7 +169,7 @@ def test_uneven_cluster_gives_a_thrust_moment(tmp_path: Path) -> None:
     """One of a pair of outboard motors fails: the other pushes 0.03 m off the axis, a
     moment T·r about the CG (r × F, body axes) — the time table carries it."""
     from rocketsim.rocket.ignition import lit_motors
-    from rocketsim.rocket.timetable import merged_time_table
+    from rocketsim.body.timetable import merged_time_table
 
     _motor_file(tmp_path, "one.eng", 1.0)
     mission = parse_mission(BODY.format(motors='motors = [ { file = "one.eng", position = 1.3, count = 2, radial_position = 0.03 } ]'),

@@ -24,9 +24,9 @@ from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import fly, prepare
 from rocketsim.flight.legs import mass_at
 from rocketsim.mission.loader import parse_mission
-from rocketsim.rocket.mass import airframe_mass_properties
-from rocketsim.rocket.parts import FinSet, LaunchLug, Nose, Tube
-from rocketsim.rocket.pods import set_mass
+from rocketsim.body.mass import airframe_mass_properties
+from rocketsim.values.parts import FinSet, LaunchLug, Nose, Tube
+from rocketsim.body.pods import set_mass
 
 REPO = Path(__file__).resolve().parents[2]
 

@@ -20,8 +20,8 @@ from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import fly, prepare
 from rocketsim.flight.legs import mass_at
 from rocketsim.mission.loader import load_mission, parse_mission
-from rocketsim.mission.model import MassOverrides
-from rocketsim.rocket.mass import airframe_mass_properties
+from rocketsim.values.mission import MassOverrides
+from rocketsim.body.mass import airframe_mass_properties
 from rocketsim.rocket.staging import stack_name, staged_configurations
 
 REPO = Path(__file__).resolve().parents[2]

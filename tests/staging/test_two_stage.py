@@ -99,7 +99,7 @@ def _equivalent_single_stage(mission_path: Path) -> str:
             q["surface"] = False
         parts.append(q)
     if "motor" in upper:
-        from rocketsim.rocket.motor_library import find_motor
+        from rocketsim.motors.library import find_motor
 
         motor = find_motor(upper["motor"]["name"])
         parts.append({"type": "cylinder", "surface": False, "length": motor.length_m, "diameter": motor.diameter_m,

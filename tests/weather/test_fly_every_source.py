@@ -24,7 +24,7 @@ from rocketsim.atmosphere.rotated_pole import lltoeq
 from rocketsim.flight.fly import fly
 from rocketsim.flight.summary import flight_summary
 from rocketsim.mission.loader import load_mission
-from rocketsim.mission.model import Mission
+from rocketsim.values.mission import Mission
 
 APOGEE_BAND = 0.30
 

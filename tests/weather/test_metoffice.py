@@ -16,7 +16,7 @@ import pytest
 from rocketsim.atmosphere.rotated_pole import lltoeq, wind_rotation_coefficients
 from rocketsim.errors import InputError
 from rocketsim.formats.metoffice import read_metoffice
-from rocketsim.mission.model import Site
+from rocketsim.values.mission import Site
 
 R, G0, T_ISO = 287.05, 9.80665, 280.0
 R0 = 6_356_766.0  # m, USSA-1976 Earth radius for geopotential height
@@ -212,8 +212,8 @@ def test_errors(tmp_path: Path) -> None:
 
 
 def test_registered_in_build_atmosphere(tmp_path: Path) -> None:
-    from rocketsim.atmosphere.build import build_atmosphere
-    from rocketsim.mission.model import AtmosphereSpec
+    from rocketsim.mission.atmosphere import build_atmosphere
+    from rocketsim.values.mission import AtmosphereSpec
 
     files = _write_set(tmp_path)
     spec = AtmosphereSpec(source="metoffice", files=files, time=datetime(2004, 6, 8, 3, 0))

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from rocketsim.atmosphere.nwp_profile import FieldSnapshot, HorizontalGrid, build_profile
-from rocketsim.mission.model import Site
+from rocketsim.values.mission import Site
 
 R_UM = 287.05
 G0 = 9.80665

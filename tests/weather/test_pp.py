@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from rocketsim.atmosphere.rotated_pole import eqtoll, lltoeq, wind_rotation_coefficients
 from rocketsim.errors import InputError
 from rocketsim.formats.pp import INT_WORDS, REAL_WORDS, PPField, read_pp, read_pp_atmosphere
-from rocketsim.mission.model import Site
+from rocketsim.values.mission import Site
 
 R, KAPPA = 287.05, 287.05 / 1005.0
 
@@ -328,8 +328,8 @@ def test_fuzz_mutated_real_files(reference: Path, tmp_path: Path, which: str,
 
 
 def test_registered_in_build_atmosphere(reference: Path, tmp_path: Path) -> None:
-    from rocketsim.atmosphere.build import build_atmosphere
-    from rocketsim.mission.model import AtmosphereSpec
+    from rocketsim.mission.atmosphere import build_atmosphere
+    from rocketsim.values.mission import AtmosphereSpec
 
     colpex_path = _pp(reference, "small_colpex_theta_p_alt.pp")
     colpex = read_pp(colpex_path)

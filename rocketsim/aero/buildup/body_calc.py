@@ -85,7 +85,7 @@ class Nozzle:
 
 
 def nozzles_from_mounts(mounts: object) -> tuple[Nozzle, ...]:
-    """The :class:`Nozzle` of each motor mount (``rocketsim.rocket.motor.MotorMount``:
+    """The :class:`Nozzle` of each motor mount (``rocketsim.values.motor.MotorMount``:
     the motor's case diameter, its aft end at position + length, and the cluster count)."""
     return tuple(
         Nozzle(float(m.motor.diameter_m), float(m.position) + float(m.motor.length_m), int(getattr(m, "count", 1)))

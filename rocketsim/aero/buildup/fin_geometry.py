@@ -23,14 +23,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocketsim.rocket import geometry
+from rocketsim.body import geometry
 
 STRIPS = 64
 
 
 def fin_outline(fin: object) -> np.ndarray:
     """(n, 2) outline polygon of one fin, root leading edge at (0, 0): the body geometry's
-    :func:`rocketsim.rocket.geometry.fin_outline` (trapezoid, half ellipse or the points)."""
+    :func:`rocketsim.body.geometry.fin_outline` (trapezoid, half ellipse or the points)."""
     return np.asarray(geometry.fin_outline(fin), dtype=float)
 
 

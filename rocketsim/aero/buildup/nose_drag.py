@@ -33,7 +33,7 @@ potential-flow pressure).
   to Mach 0.9. At Mach 2 and fineness 3 the two differ by 5 % (0.091 against 0.095).
   *Departure from OpenRocket*, whose code evaluates the cone at the tangent joint angle
   (0) and so gives a tangent ogive no wave drag at any Mach number.
-* *elliptical*, *parabolic* (the ½-power paraboloid of :func:`rocketsim.rocket.geometry.
+* *elliptical*, *parabolic* (the ½-power paraboloid of :func:`rocketsim.body.geometry.
   nose_profile_radius`), *power* (n interpolated between the ¼, ½, ¾ curves, the blunt
   cylinder at n = 0 and the cone at n = 1), *von_karman*, *haack* (LV-Haack): the measured
   curves at fineness 3 of W. E. Stoney, *Collection of zero-lift drag data on bodies of

@@ -3,11 +3,11 @@
 A *section* is the stretch of outer skin one body part shows: a nose, a transition
 (shoulder or boattail, any nose shape between two diameters) or a cylinder/tube. Where
 surface parts overlap, the one that starts further aft is the skin there (the rule of
-:func:`rocketsim.rocket.geometry.diameter_at`), so a part shows from its front to the
+:func:`rocketsim.body.geometry.diameter_at`), so a part shows from its front to the
 front of the next part aft of it, or to its own end.
 
-Profiles are the body geometry's own (:func:`rocketsim.rocket.geometry.nose_profile_radius`,
-:func:`~rocketsim.rocket.geometry.transition_diameter`: a transition is the nose profile of
+Profiles are the body geometry's own (:func:`rocketsim.body.geometry.nose_profile_radius`,
+:func:`~rocketsim.body.geometry.transition_diameter`: a transition is the nose profile of
 its shape climbing |R₂ − R₁| from its smaller end, the *non-clipped* form of Niskanen 2009
 appendix A.7; conical is the straight frustum).
 
@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocketsim.rocket import geometry
+from rocketsim.body import geometry
 
 SAMPLES = 241
 _TOL = 1e-9

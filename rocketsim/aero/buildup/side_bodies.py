@@ -21,7 +21,7 @@ import numpy as np
 
 from rocketsim.aero.buildup.body_calc import Nozzle
 from rocketsim.aero.buildup.tables import AeroTables, aero_tables
-from rocketsim.rocket import geometry
+from rocketsim.body import geometry
 
 
 def side_booster_tables(parts, count: int, finish_m: float, like: AeroTables,

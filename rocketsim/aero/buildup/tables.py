@@ -24,7 +24,7 @@ from rocketsim.aero.buildup import body_calc, defaults, fin_aero, fin_calc, prot
 from rocketsim.aero.buildup.body_calc import Nozzle
 from rocketsim.aero.buildup.calc import ComponentAero, Grid, Reference
 from rocketsim.aero.buildup.shapes import Section, body_sections
-from rocketsim.rocket import geometry
+from rocketsim.body import geometry
 
 GROUPS = ("friction", "pressure", "base", "parasitic")
 
