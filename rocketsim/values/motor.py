@@ -54,6 +54,8 @@ def standard_burn_window(time_s: np.ndarray, thrust_n: np.ndarray, cutoff: float
     if peak <= 0.0 or len(t) < 3:
         return 0.0, float(t[-1])
     level = cutoff * peak
+    if level <= 0.0:  # a peak so small that 5 % of it underflows to zero: no burn to find
+        return 0.0, float(t[-1])
     above = np.flatnonzero(f >= level)
     first, last = int(above[0]), int(above[-1])
     if first == 0 or not np.any(f[:first] > 0.0):
