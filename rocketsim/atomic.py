@@ -1,4 +1,4 @@
-"""Atomic file writes (DESIGN §1: an interrupted run never leaves a half-written file).
+"""Atomic file writes: an interrupted run never leaves a half-written file (docs/outputs.md).
 
 Every writer goes through :func:`atomic_open`: the content is written to a temporary file
 in the target's own folder (so the final rename never crosses a file system), flushed and

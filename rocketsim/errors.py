@@ -3,7 +3,7 @@
 Every error a user can cause (a bad mission file, a broken motor or weather file, an
 impossible value) is an :class:`InputError` carrying one :class:`Problem` per fault, each
 naming the file and the key path (or line) at fault. The CLI is the only place that turns
-these into console lines and exit codes (DESIGN §1): ``InputError`` → 2,
+these into console lines and exit codes (docs/commands.md): ``InputError`` → 2,
 ``SimulationError`` → 3, ``DeliveryError`` → 4.
 """
 

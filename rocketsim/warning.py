@@ -1,4 +1,4 @@
-"""Warnings as values (STYLE §15): a code from DESIGN §3, a message, and when.
+"""Warnings as values: a code (docs/safety.md, docs/outputs.md), a message, and when.
 
 Produced where the fact is known (the loader, a flight's events, the Monte Carlo runner),
 carried by results, shown by the CLI and written to ``summary.json`` as ``{code,

@@ -1,4 +1,5 @@
-"""US Standard Atmosphere 1976 up to 86 km geometric altitude (DESIGN §5, source ``"isa"``).
+"""US Standard Atmosphere 1976 up to 86 km geometric altitude (source ``"isa"``;
+docs/atmosphere.md).
 
 The standard is defined in *geopotential* altitude H. The functions here take
 *geometric* altitude z (metres above mean sea level, what every rocketsim table uses)
@@ -7,7 +8,7 @@ r0 = 6 356 766 m). Published USSA-1976 tables list both; the layer bases of Tabl
 geopotential.
 
 Constants are those of the standard: R* = 8.31432 J/(mol·K), M0 = 0.0289644 kg/mol,
-g0 = 9.80665 m/s², hence R = R*/M0 = 287.0531 J/(kg·K) (FORMATS.md quotes 287.05287,
+g0 = 9.80665 m/s², hence R = R*/M0 = 287.0531 J/(kg·K) (287.05287 is also quoted,
 a relative difference below 1e-6); γ = 1.4; Sutherland constants β = 1.458e-6
 kg/(m·s·K^½) and S = 110.4 K (USSA-1976 eq. 51).
 

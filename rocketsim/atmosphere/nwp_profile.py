@@ -1,4 +1,5 @@
-"""Launch-site profile from UM model-level fields (FORMATS.md §3; manual §2.1 ``intab4build``).
+"""Launch-site profile from UM model-level fields (manual §2.1 ``intab4build``;
+docs/atmosphere.md).
 
 Shared by the PP reader (:mod:`rocketsim.formats.pp`) and the xconv NetCDF reader
 (:mod:`rocketsim.formats.metoffice`). A reader turns its file into :class:`FieldSnapshot`
@@ -6,15 +7,15 @@ objects — one variable ("role") at one validity time, all its levels on one ho
 grid — and calls :func:`build_profile`, which
 
 1. converts the site to the grid's rotated coordinates (:mod:`.rotated_pole`);
-2. interpolates every snapshot bilinearly to the site on *its own* x/y vectors (§3.4);
+2. interpolates every snapshot bilinearly to the site on *its own* x/y vectors;
 3. interpolates linearly in time between the two validity times around the launch time,
-   ln p for pressures (§3.5), refusing times outside the data;
-4. rotates grid-relative u/v to true east/north at the site (§3.1);
+   ln p for pressures, refusing times outside the data;
+4. rotates grid-relative u/v to true east/north at the site;
 5. computes altitudes ASL: hybrid height z = a + b·z_s when every field carries (a, b) and
-   an orography field is given (§3.2); otherwise hydrostatically, integrating
+   an orography field is given; otherwise hydrostatically, integrating
    dH = −(R T / g0) d ln p in geopotential height H up from the surface pressure at the
    model surface z_s (the orography if given, else the pad altitude) and placing rho
-   levels by ln p (§3.3), then converting H to geometric altitude (:mod:`.isa`, §4.5);
+   levels by ln p, then converting H to geometric altitude (:mod:`.isa`);
 6. builds rows at the theta-level heights: T (STASH 16004, or θ·(p/p0)^κ from θ), p,
    ρ = p/(R_d T), u and v interpolated linearly in z from the rho levels, w = 0; cut at
    the pad (a row at the pad altitude, nothing below it), from the ground up.
@@ -42,7 +43,7 @@ from rocketsim.values.mission import Site
 
 __all__ = ["R_DRY", "CP_DRY", "KAPPA", "P0", "G0", "HorizontalGrid", "FieldSnapshot", "build_profile"]
 
-R_DRY = 287.05  #: J kg⁻¹ K⁻¹, the UM's dry-air gas constant (FORMATS §3.3)
+R_DRY = 287.05  #: J kg⁻¹ K⁻¹, the UM's dry-air gas constant
 CP_DRY = 1005.0  #: J kg⁻¹ K⁻¹, the UM's cp
 KAPPA = R_DRY / CP_DRY  #: Exner exponent R/cp
 P0 = 1.0e5  #: Pa, reference pressure of θ
@@ -100,7 +101,7 @@ def _site_on_grid(site: Site, grid: HorizontalGrid) -> tuple[float, float]:
 
 
 def _bilinear(snap: FieldSnapshot, site: Site) -> np.ndarray:
-    """Bilinear interpolation of every level of ``snap`` to the site (FORMATS §3.4)."""
+    """Bilinear interpolation of every level of ``snap`` to the site."""
     y, x = _site_on_grid(site, snap.grid)
     bx, by = bracket(snap.grid.x_deg, x), bracket(snap.grid.y_deg, y)
     if bx is None or by is None:
@@ -233,7 +234,7 @@ def _heights(cols: dict[str, _Column], temp: np.ndarray, p_theta: np.ndarray, si
 
 
 def _thermo(cols: dict[str, _Column], label: str) -> tuple[np.ndarray, np.ndarray]:
-    """(T in K, p in Pa) on theta levels; T from 16004, else from θ and p (FORMATS §3.3)."""
+    """(T in K, p in Pa) on theta levels; T from 16004, else from θ and p."""
     p_col = _need(cols, "p_theta", "pressure on theta levels", label)
     t_col = cols.get("temperature") or _need(cols, "theta", "temperature (16004) or theta (00004)", label)
     if t_col.values.size != p_col.values.size:

@@ -1,4 +1,6 @@
-"""Rotated-pole grids of the Met Office Unified Model (manual §11, FORMATS.md §3.1).
+"""Rotated-pole grids of the Met Office Unified Model (manual §11; the relations of the UM's
+EQTOLL/LLTOEQ and W_COEFF routines, pole in header words BPLAT/BPLON of UM Documentation
+Paper F3).
 
 The UM runs its limited-area models on a latitude/longitude grid whose north pole has
 been moved to the *true* position (``pole_lat``, ``pole_lon``), so that the model domain
@@ -37,7 +39,7 @@ def _wrap180(angle_deg: np.ndarray) -> np.ndarray:
 
 
 def _pole_terms(pole_lat: float, pole_lon: float) -> tuple[float, float, float]:
-    """(λ0, sin φp, cos φp) for a rotated pole at true (φp, λp); λ0 = λp + 180° (F3/FORMATS §3.1)."""
+    """(λ0, sin φp, cos φp) for a rotated pole at true (φp, λp); λ0 = λp + 180°."""
     phi_p = np.radians(float(pole_lat))
     return float(pole_lon) + 180.0, float(np.sin(phi_p)), float(np.cos(phi_p))
 
@@ -54,7 +56,7 @@ def lltoeq(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Rotated (φr, λr) → true (φ, λ) in degrees, for the grid pole at true (pole_lat, pole_lon).
 
-    Manual §11 semantics (the UM calls this direction EQTOLL). FORMATS.md §3.1:
+    Manual §11 semantics (the UM calls this direction EQTOLL):
     sin φ = cp·cos φr·cos λr + sp·sin φr and cos φ·cos Δ = sp·cos φr·cos λr − cp·sin φr,
     with cos φ·sin Δ = cos φr·sin λr, λ = Δ + λ0. Evaluated as a rotation of unit vectors
     with arctan2 (no arccos/arcsin), so it stays accurate next to both poles. Returned
@@ -75,7 +77,7 @@ def eqtoll(
 ) -> tuple[np.ndarray, np.ndarray]:
     """True (φ, λ) → rotated (φr, λr) in degrees; the inverse of :func:`lltoeq`.
 
-    FORMATS.md §3.1 with Δ = λ − λ0: sin φr = −cp·cos φ·cos Δ + sp·sin φ and
+    With Δ = λ − λ0: sin φr = −cp·cos φ·cos Δ + sp·sin φ and
     cos φr·cos λr = cp·sin φ + sp·cos φ·cos Δ, with cos φr·sin λr = cos φ·sin Δ (λr takes
     the sign of Δ). Rotated longitudes are returned in [-180, 180); shift them by multiples
     of 360° into a grid's own range before searching it.
@@ -100,7 +102,7 @@ def wind_rotation_coefficients(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Coefficients (c1, c2) turning grid-relative winds into true ones at rotated (φr, λr).
 
-    FORMATS.md §3.1: with Δ = λ − λ0 (true longitude offset), λr and true latitude φ,
+    With Δ = λ − λ0 (true longitude offset), λr and true latitude φ,
     c1 = cos Δ·cos λr + sin Δ·sin λr·sp and c2 = −cp·sin λr / cos φ (c1² + c2² = 1).
     For an unrotated pole this returns (1, 0).
     """
@@ -128,7 +130,7 @@ def rotate_winds_to_true(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Grid-relative (u, v) in m/s at rotated (φr, λr) → true (east, north) in m/s.
 
-    u_east = c1·u − c2·v and v_north = c1·v + c2·u (FORMATS.md §3.1, as the UM's W_COEFF /
+    u_east = c1·u − c2·v and v_north = c1·v + c2·u (as the UM's W_COEFF /
     W_EQTOLL pair). Arrays broadcast, so a whole column of levels can be rotated at once.
     """
     if is_unrotated(pole_lat, pole_lon):

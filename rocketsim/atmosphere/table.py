@@ -1,4 +1,4 @@
-"""The atmosphere table (manual INTAB4; DESIGN §5).
+"""The atmosphere table (manual INTAB4; docs/atmosphere.md).
 
 Rows are altitudes above mean sea level, strictly increasing. Wind is the *air's
 velocity* in m/s toward east, north and up (never CRS's inverted sign). Outside the
@@ -74,7 +74,7 @@ class AtmosphereTable:
 def wind_from(speed_mps: ArrayLike, from_deg: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """The air's velocity (east, north) in m/s for a wind of ``speed_mps`` blowing FROM
     bearing ``from_deg`` (degrees clockwise from true north): the air moves toward
-    from + 180°, so east = −V sin θ, north = −V cos θ (FORMATS.md §4.4: 270°/25 kt →
+    from + 180°, so east = −V sin θ, north = −V cos θ (270°/25 kt →
     east +12.861 m/s; 045°/10 kt → east = north = −3.638 m/s)."""
     v = np.asarray(speed_mps, dtype=float)
     rad = np.radians(np.asarray(from_deg, dtype=float))

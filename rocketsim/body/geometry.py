@@ -1,18 +1,18 @@
 """Outer body profile of a stage, from its surface parts (SI units).
 
 Frame: ``x`` is measured aft along the rocket axis from the nose tip of the complete
-(stacked) rocket, the same coordinate as every part's ``position`` (DESIGN §2).
+(stacked) rocket, the same coordinate as every part's ``position`` (docs/mission.md).
 
 The *body* is the nose, the surface tubes and cylinders and the surface transitions.
 Fin sets are not body parts but count in the total length when they reach aft of the body
-(the DATCOM build-up uses that total length, PHYSICS.md §2 INTAB2).
+(the DATCOM drag table, manual §9, uses that total length).
 
 Where two surface parts overlap along ``x``, the one that starts further aft defines the
 local outer diameter (a boattail drawn over the end of a body tube wins there). This keeps
 the profile consistent with the boattail rule below, which follows the CRS table builder:
 a boattail is a transition that is the last body part and narrows downstream.
 
-A shaped transition (DESIGN §2.1) follows the nose profile of its ``shape`` between its two
+A shaped ``transition`` part follows the nose profile of its ``shape`` between its two
 radii, with the profile's tip at the smaller end (OpenRocket's convention: a boattail's
 curve starts tangent to the body it leaves): r = r_small + (r_big − r_small)·f(ξ) with
 f = nose_profile_radius / R and ξ the fraction of the length from the small end.
@@ -151,7 +151,7 @@ def max_diameter(parts: tuple[Part, ...] | list[Part]) -> float:
 
 
 def reference_area(parts: tuple[Part, ...] | list[Part]) -> float:
-    """Reference area π d_max²/4 in m², for drag and normal force (PHYSICS.md §2)."""
+    """Reference area π d_max²/4 in m², for drag and normal force."""
     return math.pi * max_diameter(parts) ** 2 / 4.0
 
 
@@ -228,7 +228,7 @@ def side_area(parts: tuple[Part, ...] | list[Part], samples: int = 2001) -> floa
 
 
 # ---------------------------------------------------------------------------------------
-# Fin planforms (DESIGN §2.1): trapezoidal, elliptical, freeform.
+# Fin planforms (part ``type = "finset"``): trapezoidal, elliptical, freeform.
 
 #: Vertices used to draw an elliptical fin's outline (per side of the root).
 ELLIPSE_VERTICES = 64

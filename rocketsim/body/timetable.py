@@ -1,4 +1,4 @@
-"""INTAB1, the time table of a configuration (manual Table 6; PHYSICS.md §2).
+"""INTAB1, the time table of a configuration (manual Table 6).
 
 Columns, in Table 6 order: time (s), thrust (N), mass (kg), Ixx, Iyy, Izz, Ixy, Ixz, Iyz
 (kg·m², body axes through the current CG; z = rocket axis; products zero), CG (m from the
@@ -23,11 +23,12 @@ the current total CG: the angular momentum the exhaust carries away per second p
 rate of turn (Mandell, Caporaso & Bengen 1973, jet-damping moment coefficient
 C_2R = ṁ (L_ne − L_cg)²; Niskanen 2009 §3 "propulsive damping"). It is meant for a kernel
 whose state is the angular momentum L = I ω with I = I(t) from this table, and whose torque
-includes −C_jd ω (PHYSICS.md §3.10). In that form the inertia loss İ ω is already carried by
-ω = I⁻¹ L, so I ω̇ = τ − (C_jd + İ) ω: with İ < 0 this is the textbook net damping, the
-nozzle term reduced by the propellant's own share (the ṁ(l_ne² − l_cc²) form). Using that
-reduced form in an L-state kernel would count İ twice. CRS's ṁ (l_n − l_c)² ≈ ṁ (L_motor/2)² measures the nozzle from the
-motor's CG rather than the rocket's, which is far too small (PHYSICS.md §2 [Q]).
+includes −C_jd ω (:mod:`rocketsim.flight.dynamics`). In that form the inertia loss İ ω is
+already carried by ω = I⁻¹ L, so I ω̇ = τ − (C_jd + İ) ω: with İ < 0 this is the textbook
+net damping, the nozzle term reduced by the propellant's own share (the ṁ(l_ne² − l_cc²)
+form). Using that reduced form in an L-state kernel would count İ twice. CRS's
+ṁ (l_n − l_c)² ≈ ṁ (L_motor/2)² measures the nozzle from the motor's CG rather than the
+rocket's, which is far too small (a fault of CRS's table builder).
 
 ṁ at each row: the derivative of the manual §10 rule (propellant ejected in proportion to
 impulse), ṁ = Δm · F(t) / I_total, when the motor's mass table follows that rule (the usual

@@ -1,4 +1,5 @@
-"""The validated mission model: frozen dataclasses of SI floats (DESIGN §2, §7).
+"""The validated mission model: frozen dataclasses of SI floats (docs/mission.md; its place
+in the layers: docs/architecture.md).
 
 ``rocketsim.mission.loader.load_mission`` builds a :class:`Mission` from a TOML file;
 scripts may also build one directly. Every flight function takes these objects and
@@ -47,7 +48,7 @@ class ConstantWind:
 
 @dataclass(frozen=True)
 class AtmosphereSpec:
-    """The ``[atmosphere]`` table: which source builds the atmosphere table (DESIGN §5).
+    """The ``[atmosphere]`` table: which source builds the atmosphere table (docs/atmosphere.md).
 
     ``file`` for single-file sources (table, f214, era5, sounding); ``files`` for
     ``metoffice`` (a mapping of role → path: u, v, p_rho, p_theta, p_surface, temperature)
@@ -102,7 +103,8 @@ class Recovery:
 
 @dataclass(frozen=True)
 class Separation:
-    """When a stage below the top parts from the stack above it (DESIGN §2.2).
+    """When a stage below the top parts from the stack above it (docs/mission.md,
+    ``stages[].separation``).
 
     ``"burnout"``: ``delay`` s after this stage's last motor burns out; ``"time"``: at
     flight time ``time`` (+ ``delay``); ``"altitude"``: climbing through ``altitude`` m above
@@ -181,7 +183,7 @@ class Staging:
 
 @dataclass(frozen=True)
 class SafetyThresholds:
-    """``[safety]``: the thresholds of the safety warnings (DESIGN §3), SI units."""
+    """``[safety]``: the thresholds of the safety warnings (docs/safety.md), SI units."""
 
     min_static_margin: float = 1.0       # cal at rail exit
     min_rail_exit_speed: float = 15.0    # m/s

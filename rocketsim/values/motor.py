@@ -2,8 +2,8 @@
 
 A :class:`Motor` is plain data read from a RASP ``.eng`` or RockSim ``.rse`` file (see
 ``rocketsim.formats.eng`` / ``rocketsim.formats.rse``). Its time grid starts at t = 0 s
-(ignition) with the thrust the file gives there (0 N when the file's first point is later,
-DESIGN §2). ``mass_kg`` is the total motor mass (casing + remaining propellant) at each
+(ignition) with the thrust the file gives there (0 N when the file's first point is
+later). ``mass_kg`` is the total motor mass (casing + remaining propellant) at each
 time point; by default it follows the toolbox's ``impulse_and_mass`` rule (manual §10):
 propellant is ejected in proportion to the impulse delivered.
 """
@@ -159,7 +159,8 @@ IgnitionEvent = Literal["launch", "burnout", "separation", "time"]
 
 @dataclass(frozen=True)
 class Ignition:
-    """When a motor lights (DESIGN §2.2): ``delay`` s after ``event``.
+    """When a motor lights: ``delay`` s after ``event`` (docs/mission.md,
+    ``rocket.motor.ignition``).
 
     * ``"launch"``: lift-off (flight time 0);
     * ``"burnout"``: the burnout of the stage below (its last motor out); for the bottom
