@@ -1,5 +1,5 @@
-"""The atmosphere table CSV of DESIGN §5 (source ``"table"``; also what ``rocketsim
-atmosphere -o`` writes).
+"""The atmosphere table CSV of docs/atmosphere.md (source ``"table"``; also what
+``rocketsim atmosphere -o`` writes).
 
 Header, these names in any order (``rocketsim.atmosphere.table.COLUMNS``):
 ``altitude_m,wind_east_mps,wind_north_mps,wind_up_mps,density_kgm3,temperature_K`` —
@@ -8,7 +8,7 @@ density (kg/m³), temperature (K). Blank lines and lines starting with ``#`` are
 The file is UTF-8 (a UTF-8/16/32 byte-order mark is accepted; :mod:`rocketsim.formats.textdecode`).
 
 ``altitude_m``, ``wind_east_mps`` and ``wind_north_mps`` are required; the others may be left
-out (issue 15: a wind-only table from a balloon or a forecast), and are then filled in, with
+out (a wind-only table from a balloon or a forecast is common), and are then filled in, with
 :func:`fill_note` saying so:
 
 * ``wind_up_mps`` → 0 (still air vertically, as the ERA5 and sounding readers assume);
@@ -188,7 +188,8 @@ def filled_columns(path: Path | str) -> tuple[str, ...]:
 
 
 def format_atmosphere_csv(table: AtmosphereTable) -> str:
-    """The table as CSV text with the DESIGN §5 header (floats written with repr, exact)."""
+    """The table as CSV text with the header of :data:`rocketsim.atmosphere.table.COLUMNS`
+    (floats written with repr, exact)."""
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(COLUMNS)
@@ -200,6 +201,6 @@ def format_atmosphere_csv(table: AtmosphereTable) -> str:
 def write_atmosphere_csv(table: AtmosphereTable, path: Path | str) -> Path:
     """Write the table atomically: a temporary file in the same folder, then os.replace.
 
-    An interrupted write never leaves a half-written ``path`` (DESIGN §1). Returns the path.
+    An interrupted write never leaves a half-written ``path``. Returns the path.
     """
     return atomic_write_text(path, format_atmosphere_csv(table))

@@ -1,7 +1,6 @@
 """RASP ``.eng`` motor files: reader and writer.
 
-Format (``../shared/reference/motors/README.md``, "Format notes";
-thrustcurve.org/info/raspformat.html):
+Format (thrustcurve.org/info/raspformat.html, and what the ThrustCurve.org files hold):
 
 * lines starting with ``;`` are comments (text after a ``;`` elsewhere is ignored too);
 * a header of 7 whitespace-separated fields (spaces or tabs)::

@@ -1,4 +1,4 @@
-"""ERA5 pressure-level NetCDF (source ``"era5"``; FORMATS.md §4.1), read with netCDF4.
+"""ERA5 pressure-level NetCDF (source ``"era5"``; docs/atmosphere.md), read with netCDF4.
 
 Both CDS layouts are accepted, dimensions always selected by name:
 

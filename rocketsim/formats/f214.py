@@ -1,5 +1,5 @@
 """Met Office Form F214 spot wind and temperature rows (manual §2.2 ``f214read``; source
-``"f214"``; FORMATS.md §4.4).
+``"f214"``; docs/atmosphere.md).
 
 Input CSV, header exactly ``altitude_ft,direction_deg,speed_kt,temperature_C``: altitude
 in feet above mean sea level, the direction the wind blows FROM (degrees true), speed in

@@ -1,10 +1,10 @@
-"""Meteorological units → SI, in one table (STYLE §4), and FROM-direction winds.
+"""Meteorological units → SI, in one table, and FROM-direction winds.
 
 Used by the F214 and University of Wyoming sounding readers. :func:`wind_from` is
 :func:`rocketsim.atmosphere.table.wind_from`, re-exported here for them. Exact factors:
 1 ft = 0.3048 m (international foot, 1959); 1 kt = 1852/3600 m/s (international nautical
-mile, 1929) — *not* the 0.447 m/s of one mile per hour, the toolbox's f214read fault
-(``../reference/crs/history/README.md``); °C → K adds 273.15; 1 hPa = 100 Pa.
+mile, 1929) — *not* the 0.447 m/s of one mile per hour, the toolbox's f214read fault;
+°C → K adds 273.15; 1 hPa = 100 Pa.
 """
 
 from __future__ import annotations

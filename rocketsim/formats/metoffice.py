@@ -1,4 +1,5 @@
-"""Met Office UM fields as xconv NetCDF (manual §2.1.1–2.1.2 ``intab4build``; FORMATS.md §2).
+"""Met Office UM fields as xconv NetCDF (manual §2.1.1–2.1.2 ``intab4build``;
+docs/atmosphere.md).
 
 Six files, one variable each (manual table 2), given by role:
 
@@ -15,7 +16,7 @@ role             STASH  field
 ===============  =====  ==========================================
 
 xconv output is not guaranteed to be CF, and no real ``ncdump -h`` was available when this
-was written, so the reader is tolerant (FORMATS.md §2):
+was written, so the reader is tolerant:
 
 * the variable is found by its STASH attributes (``stash_section``/``stash_item``, or
   ``stash_code``, or a ``um_stash_source`` such as ``m01s00i002``); a variable carrying a
@@ -102,7 +103,7 @@ def _coord(ds: netCDF4.Dataset, dim: str) -> netCDF4.Variable | None:
 
 def _classify(ds: netCDF4.Dataset, var: netCDF4.Variable, name: str, role: str) -> dict[str, str]:
     """Map 't', 'z', 'y', 'x' to the variable's dimension names (by name and attributes).
-    x and y are required; time too, except for the time-invariant orography (FORMATS trap 7)."""
+    x and y are required; time too, except for the orography, which does not vary in time."""
     kinds: dict[str, str] = {}
     for dim in var.dimensions:
         c = _coord(ds, dim)

@@ -7,11 +7,11 @@
   plugged. Files also write ``"p"``, ``"Plugged"``, ``"4-7-P"`` (a plugged variant besides
   4 and 7 s), stray dashes (``"1-3--4"``, ``"3-"``) and commas (``"4-7-10,"``).
 * RockSim ``.rse`` ``delays`` attribute: a comma-separated list (``"6,10,14"``). RockSim
-  writes ``1000`` where a motor has no ejection charge (``../shared/reference/motors/README.md``:
-  inferred from the files — it stands exactly where the matching ``.eng`` says ``0``/``P``),
-  and some RASP files ``100``; no motor has a delay anywhere near that long (the longest
-  in the ThrustCurve.org set are 20 s), so any value of :data:`NO_EJECTION_S` or more is
-  read as "plugged", not as a delay.
+  writes ``1000`` where a motor has no ejection charge (inferred from the files — it stands
+  exactly where the matching ``.eng`` says ``0``/``P``), and some RASP files ``100``; no
+  motor has a delay anywhere near that long (the longest in the ThrustCurve.org set are
+  20 s), so any value of :data:`NO_EJECTION_S` or more is read as "plugged", not as a
+  delay.
 
 Delays are in seconds from burnout to the ejection charge.
 """

@@ -1,6 +1,6 @@
 """Motor manufacturers: one key per maker, its names, and the spellings found in files.
 
-The ThrustCurve.org set (``../shared/reference/motors/thrustcurve.org/00INDEX.txt``) names
+The ThrustCurve.org set (its catalogue, ``00INDEX.txt``; motors/README.md) names
 22 manufacturers in full ("Cesaroni Technology"); the files themselves spell them in ~70
 ways ("CTI", "Cesaroni Technology Inc.", "AT/RCS", "Animal_Motor_Works", "HT", ...), and the
 file names use short prefixes ("AMW_", "GR_", "KBA_", "SkyR_"). :data:`MAKERS` maps every

@@ -1,4 +1,4 @@
-"""Refuse a truncated NetCDF file before reading it (issue 15).
+"""Refuse a truncated NetCDF file before reading it.
 
 netCDF-C opens a classic-format file whose data section was cut short and hands back fill
 values (or zeros) for the missing bytes: an ERA5 file cut in a download reads as a

@@ -1,6 +1,6 @@
 """Met Office PP files (UM Documentation Paper F3), read from scratch with numpy.
 
-Layout (FORMATS.md §1.1): a Fortran sequential unformatted file; each field is two
+Layout (UMDP F3): a Fortran sequential unformatted file; each field is two
 records, each wrapped in equal 4-byte length markers:
 
     [256] 45 int32 + 19 float32 header words [256]   [L] data + extra data [L]
@@ -51,7 +51,7 @@ _HEADER_BYTES = 4 * (len(INT_WORDS) + len(REAL_WORDS))  # 256
 _CALENDARS = {1: "proleptic_gregorian", 2: "360_day", 4: "365_day"}
 _PACKINGS = {3: "GRIB", 4: "run-length encoding"}
 
-#: STASH code (section·1000 + item) → role in the profile (manual §2.1 table 2, FORMATS §1.4).
+#: STASH code (section·1000 + item) → role in the profile (manual §2.1 table 2).
 STASH_ROLES: Mapping[int, str] = MappingProxyType({
     2: "u", 3: "v", 407: "p_rho", 408: "p_theta", 409: "p_surface", 16004: "temperature",
     4: "theta", 33: "orography",
@@ -128,7 +128,7 @@ class PPField:
         return float(self.header["BHLEV"])
 
     def altitude(self, orography_m: np.ndarray | float) -> np.ndarray:
-        """Altitude ASL in m of this hybrid-height level over model orography z_s (FORMATS §3.2).
+        """Altitude ASL in m of this hybrid-height level over model orography z_s.
 
         z = a + b·z_s with a = BLEV and b = BHLEV; only for LBVC = 65.
         """
@@ -190,7 +190,7 @@ def _parse_header(payload: memoryview, order: str, name: str, where: str) -> dic
 
 
 def _parse_extra(words: np.ndarray, ints: np.ndarray, name: str, where: str) -> dict[int, np.ndarray]:
-    """Extra-data blocks: code IA·1000 + IB, then IA words (FORMATS §1.2). Floats by IB."""
+    """Extra-data blocks: code IA·1000 + IB, then IA words (UMDP F3). Floats by IB."""
     extra: dict[int, np.ndarray] = {}
     pos = 0
     while pos < words.size:

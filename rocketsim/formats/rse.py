@@ -1,6 +1,6 @@
 """RockSim ``.rse`` motor files (XML): reader.
 
-Structure (``../shared/reference/motors/README.md``, "Format notes")::
+Structure (RockSim's engine file, as the ThrustCurve.org ``.rse`` files hold it)::
 
     <engine-database><engine-list>
       <engine code= mfg= dia= len= initWt= propWt= delays= ...>

@@ -1,5 +1,5 @@
 """University of Wyoming TEXT:LIST radiosonde soundings (source ``"sounding"``;
-FORMATS.md §4.3).
+docs/atmosphere.md).
 
 Layout: an optional title line, a dashed rule, a names row (``PRES HGHT TEMP DWPT ...``),
 a units row, another rule, then data rows of fixed 7-character columns. Fields can be

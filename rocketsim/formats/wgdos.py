@@ -1,4 +1,4 @@
-"""WGDOS decoding (PP LBPACK N1 = 1), written from the description in FORMATS.md §1.3.
+"""WGDOS decoding (PP LBPACK N1 = 1), written from the format's description.
 
 WGDOS is the UM's lossy row-wise packing (UMDP F3 / the libmo_unpack format). The stream is
 a sequence of 32-bit words:
@@ -31,7 +31,8 @@ def ibm_to_float(words: np.ndarray) -> np.ndarray:
     """IBM System/360 single-precision floats (given as uint32 words) → float64.
 
     Bit 31 sign, bits 30–24 exponent (excess 64, base 16), bits 23–0 fraction f:
-    value = (−1)^s · f/2²⁴ · 16^(e−64); 0 when f = 0 (FORMATS.md §1.3).
+    value = (−1)^s · f/2²⁴ · 16^(e−64); 0 when f = 0 (IBM, *System/360 Principles of
+    Operation*).
     """
     w = np.asarray(words, dtype=np.uint32).astype(np.int64)
     sign = np.where((w >> 31) & 1, -1.0, 1.0)
