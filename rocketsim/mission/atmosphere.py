@@ -1,15 +1,15 @@
-"""Build the mission's atmosphere table from its ``[atmosphere]`` spec (DESIGN §5).
+"""Build the mission's atmosphere table from its ``[atmosphere]`` spec (docs/atmosphere.md).
 
 ``build_atmosphere(spec, site)`` looks the source up in :data:`BUILDERS`, a literal dict of
-source name → builder (STYLE §8: no lookup by reflection), then makes the table cover
-every altitude a flight can reach and adds the optional constant wind:
+source name → builder (no lookup by reflection: every source is named there), then makes
+the table cover every altitude a flight can reach and adds the optional constant wind:
 
 1. **Source table.** Altitudes above mean sea level, the air's velocity (toward east,
    north, up), density, temperature, as the reader produced them.
 2. **Above the source's top** (if it ends below 86 km, the top of USSA-1976): rows every
    :data:`EXTENSION_STEP_M` up to 86 km. Temperature is ISA plus the offset ΔT = T_top −
    T_ISA(z_top) at the top row, the offset tapering linearly to zero over
-   :data:`TAPER_M` (so T is continuous and returns to the standard, FORMATS.md §3.6).
+   :data:`TAPER_M` (so T is continuous and returns to the standard).
    Pressure is integrated hydrostatically from the top row's p = ρ R T through that
    temperature (``rocketsim.atmosphere.hydrostatic``), ρ = p/(R T): density is continuous
    at the top and, once the taper ends, equals ISA density scaled by a constant factor.
@@ -122,7 +122,8 @@ def _build_pp(spec: AtmosphereSpec, site: Site, source_label: str) -> Atmosphere
     return read_pp_atmosphere(tuple(spec.files), _need_time(spec, source_label), site)
 
 
-#: Source name (``[atmosphere] source``) → builder. Literal on purpose (STYLE §8).
+#: Source name (``[atmosphere] source``) → builder. Literal on purpose: a reader finds every
+#: source here, and a typo in a name cannot reach a function by reflection.
 BUILDERS: dict[str, Builder] = {
     "isa": _build_isa,
     "table": _build_table,

@@ -53,7 +53,7 @@ def physics_problems(stages: list[Stage], m: s.MissionSchema, source: str) -> li
 
 
 def _event_problems(stages: list[Stage], prefix: list[str], source: str) -> list[Problem]:
-    """Ignition and separation events that cannot happen (DESIGN §2.2)."""
+    """Ignition and separation events that cannot happen (docs/mission.md, ``[[stages]]``)."""
     problems: list[Problem] = []
     bottom = len(stages) - 1
     for k, (stage, where) in enumerate(zip(stages, prefix)):
@@ -217,7 +217,7 @@ def _staging_problems(stages: list[Stage], prefix: list[str], source: str) -> li
 
 def design_warnings(stages: list[Stage] | tuple[Stage, ...], prefix: list[str] | None = None) -> list[FlightWarning]:
     """Warnings about the design that are not errors: a motor sticking out of the aft end
-    (``motor_overhang``, DESIGN §3)."""
+    (the note ``motor_overhang``, docs/safety.md)."""
     out: list[FlightWarning] = []
     all_parts = tuple(q for st in stages for q in st.parts)
     _, back = _body_extent(all_parts)

@@ -276,7 +276,7 @@ def _stages_problems(m: s.MissionSchema, source: str) -> list[Problem]:
     return problems
 
 
-#: What each atmosphere source needs besides its name (DESIGN §5).
+#: What each atmosphere source needs besides its name (docs/atmosphere.md).
 _SOURCE_NEEDS: dict[str, tuple[str, ...]] = {
     "isa": (),
     "table": ("file",),
