@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from rocketsim.importers.ork import OrkDesign
 from rocketsim.importers.ork_events import Trigger, separation
-from rocketsim.importers.ork_motors import Configuration, MotorUse
+from rocketsim.importers.ork_motors import MotorUse, OrkMotorConfiguration
 from rocketsim.importers.ork_placement import BODY_KINDS
 from rocketsim.importers.ork_tree import Component, walk
 
@@ -60,7 +60,7 @@ def _has_body(c: Component) -> bool:
     return any(b.kind in BODY_KINDS for b in c.children)
 
 
-def stage_groups(d: OrkDesign, cfg: Configuration | None, uses: list[MotorUse], warn) -> list[Group]:
+def stage_groups(d: OrkDesign, cfg: OrkMotorConfiguration | None, uses: list[MotorUse], warn) -> list[Group]:
     v = d.values
     numbers = stage_numbers(d.rocket)
     inactive = cfg.inactive if cfg else frozenset()

@@ -40,7 +40,7 @@ from rocketsim.importers.ork_events import Simulation, choose_simulation, simula
 from rocketsim.importers.ork_groups import Group, inside, mass_only_roots, stage_groups
 from rocketsim.importers.ork_mass import MassItem, mass_items
 from rocketsim.importers.ork_launch import launch_settings
-from rocketsim.importers.ork_motors import Configuration, LibraryMotor, choose_configuration, configurations, look_up, motors_for
+from rocketsim.importers.ork_motors import LibraryMotor, OrkMotorConfiguration, choose_configuration, configurations, look_up, motors_for
 from rocketsim.importers.ork_overrides import inside_overridden, stage_override
 from rocketsim.importers.ork_parts import BUILDERS, Context, finish_of, place, radial_masses
 from rocketsim.importers.ork_pods import merged_pods
@@ -70,7 +70,7 @@ class OrkImport:
     the airframe (no motors) mass (kg) and CG (m) as imported."""
 
     plan: MissionPlan
-    configuration: Configuration | None
+    configuration: OrkMotorConfiguration | None
     simulation: Simulation | None
     motors: tuple[MotorReport, ...]
     airframe_mass: float

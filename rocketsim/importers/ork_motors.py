@@ -65,9 +65,10 @@ def cluster_points(v: Values, c: Component) -> list[tuple[float, float]]:
 
 
 @dataclass(frozen=True)
-class Configuration:
-    """A flight configuration: id, name (may be empty), whether it is the default, and
-    the stage numbers it leaves out."""
+class OrkMotorConfiguration:
+    """One of the .ork file's flight (motor) configurations — which motors fly, not the
+    flying stack of :mod:`rocketsim.rocket.configuration`: id, name (may be empty), whether
+    it is the default, and the stage numbers it leaves out."""
 
     configid: str
     name: str
@@ -79,8 +80,8 @@ class Configuration:
         return f"{self.name!r} ({self.configid[:8]})" if self.name else self.configid[:8]
 
 
-def configurations(rocket: Component, v: Values) -> list[Configuration]:
-    out: list[Configuration] = []
+def configurations(rocket: Component, v: Values) -> list[OrkMotorConfiguration]:
+    out: list[OrkMotorConfiguration] = []
     for tag in ("motorconfiguration", "flightconfiguration"):
         for elem in rocket.elem.findall(tag):
             cid = (elem.get("configid") or "").strip()
@@ -94,11 +95,11 @@ def configurations(rocket: Component, v: Values) -> list[Configuration]:
                     except ValueError:
                         v.warn(f"rocket/{tag} {cid[:8]}: stage number {st.get('number')!r} is not a number; ignored")
             name = " ".join((elem.findtext("name") or "").split())[:120]
-            out.append(Configuration(cid, name, (elem.get("default") or "").lower() == "true", frozenset(inactive)))
+            out.append(OrkMotorConfiguration(cid, name, (elem.get("default") or "").lower() == "true", frozenset(inactive)))
     return out
 
 
-def choose_configuration(configs: list[Configuration], wanted: str | None, source: str) -> Configuration | None:
+def choose_configuration(configs: list[OrkMotorConfiguration], wanted: str | None, source: str) -> OrkMotorConfiguration | None:
     """``wanted`` by name, full id, id prefix (≥ 4 characters) or 1-based index; default:
     the design's selected configuration, else the first. None when the design has none."""
     if wanted is None:
@@ -155,7 +156,7 @@ def _ignition(v: Values, mount: Component, elem, where: str, default: Ignition) 
     return Ignition(event, delay)
 
 
-def _motor_use(v: Values, c: Component, mm, config: Configuration) -> MotorUse | None:
+def _motor_use(v: Values, c: Component, mm, config: OrkMotorConfiguration) -> MotorUse | None:
     where = f"{c.where}/motormount"
     if c.kind not in ("bodytube", "innertube"):
         v.warn(f"{c.where} {c.name!r}: a motor mount on a {c.kind} (OpenRocket allows body and inner tubes only); ignored")
@@ -189,7 +190,7 @@ def _motor_number(v: Values, motor, tag: str, where: str) -> float:
     return v.parse(text, f"{where}/{tag}") if text else 0.0
 
 
-def motors_for(rocket: Component, layout: Layout, v: Values, config: Configuration) -> list[MotorUse]:
+def motors_for(rocket: Component, layout: Layout, v: Values, config: OrkMotorConfiguration) -> list[MotorUse]:
     """Every motor the configuration puts in a mount, in document order."""
     uses: list[MotorUse] = []
     for c in walk(rocket):
