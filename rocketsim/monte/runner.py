@@ -170,7 +170,7 @@ class RunJob:
             return self._row(RunDraw(index, declination_deg=launch.declination), None, "failed", f"draw: {type(exc).__name__}: {exc}")
         try:
             atmosphere = draw.atmosphere(self.prepared.atmosphere, launch.site.altitude)
-            result = fly(self.prepared, ballistic_failure=self.ballistic_failure, perturbation=draw.perturbation(),
+            result = fly(self.prepared, ballistic_failure=self.ballistic_failure, perturbation=draw.perturbation,
                          atmosphere=atmosphere, declination_deg=draw.declination_deg)
             if result.abort:
                 status, reason = "failed", result.abort
@@ -189,9 +189,10 @@ class RunJob:
         if draw.wind_x is not None and draw.wind_y is not None:
             pad_e, pad_n = float(profile(draw.wind_x, [0.0])[0]), float(profile(draw.wind_y, [0.0])[0])
         codes = sorted({w.code for w in result.warnings}) if result is not None else []
+        p = draw.perturbation
         row = [str(draw.index), str(self.seed), status, reason, ";".join(codes),
-               _num(draw.cd_mult), _num(draw.cna_mult), _num(draw.cp_arm_mult), _num(draw.thrust_mult),
-               _num(draw.drogue_mult), _num(draw.main_mult), _num(draw.declination_deg), _num(pad_e), _num(pad_n)]
+               _num(p.cd_mult), _num(p.cna_mult), _num(p.cp_arm_mult), _num(p.thrust_mult),
+               _num(p.drogue_mult), _num(p.main_mult), _num(draw.declination_deg), _num(pad_e), _num(pad_n)]
         row += [draw.extra_field(name) for name in self.extra]
         for leg in self.legs:
             row += _leg_fields(result, leg) if result is not None else [""] * len(LEG_COLUMNS)

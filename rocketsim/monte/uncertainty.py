@@ -1,4 +1,4 @@
-"""The Monte Carlo uncertainty model (manual Table 4; CRS defaults, PHYSICS.md §7).
+"""The Monte Carlo uncertainty model (manual Table 4; CRS defaults; docs/monte-carlo.md).
 
 Every value is a standard deviation; 0 switches that perturbation off.
 
@@ -52,7 +52,7 @@ import numpy as np
 
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.errors import InputError
-from rocketsim.flight.inputs import Perturbation
+from rocketsim.flight.inputs import NOMINAL, Perturbation
 from rocketsim.values.mission import Mission
 from rocketsim.values.uncertainty import DEFAULTS, PROBABILITIES
 from rocketsim.monte.wind import N_WEIGHTS, WindProcess, basis_matrix, check_mu, check_sigma, default_sigma, perturbed_atmosphere, read_matrix_csv
@@ -157,45 +157,26 @@ def truncated_normal(rng: np.random.Generator, mean: float, sd: float, low: floa
 
 @dataclass(frozen=True, eq=False)
 class RunDraw:
-    """Everything one run perturbs: multipliers (1 = nominal), the declination in degrees
-    and the wind weights (15 each, east and north)."""
+    """Everything one run perturbs: the kernel's :class:`Perturbation` (multipliers, 1 =
+    nominal; the motors that fail to light and the ejections that fail), the run's rail
+    declination in degrees and the wind weights (15 each, east and north; None: no wind
+    perturbation)."""
 
     index: int
-    cd_mult: float = 1.0
-    cna_mult: float = 1.0
-    cp_arm_mult: float = 1.0
-    main_mult: float = 1.0
-    drogue_mult: float = 1.0
-    thrust_mult: float = 1.0
+    perturbation: Perturbation = NOMINAL
     declination_deg: float = 0.0
     wind_x: np.ndarray | None = None
     wind_y: np.ndarray | None = None
-    motor_thrust: tuple[tuple[tuple[int, int, int], float], ...] = ()
-    unlit_motors: frozenset = frozenset()
-    failed_ejections: frozenset = frozenset()
-
-    def perturbation(self) -> Perturbation:
-        """The kernel's perturbation for this run (shared by every configuration)."""
-        return Perturbation(
-            cd_mult=self.cd_mult,
-            cna_mult=self.cna_mult,
-            cp_arm_mult=self.cp_arm_mult,
-            thrust_mult=self.thrust_mult,
-            drogue_mult=self.drogue_mult,
-            main_mult=self.main_mult,
-            unlit_motors=self.unlit_motors,
-            failed_ejections=self.failed_ejections,
-            motor_thrust=self.motor_thrust,
-        )
 
     def extra_field(self, column: str) -> str:
         """The runs.csv text of one of the extra draws (``runner.extra_columns``)."""
+        p = self.perturbation
         if column == "motor_thrust_mults":
-            return ";".join(repr(float(m)) for _, m in self.motor_thrust)
+            return ";".join(repr(float(m)) for _, m in p.motor_thrust)
         if column == "unlit_motors":
-            return ";".join(".".join(map(str, k)) for k in sorted(self.unlit_motors))
+            return ";".join(".".join(map(str, k)) for k in sorted(p.unlit_motors))
         if column == "failed_ejections":
-            return ";".join(str(k) for k in sorted(self.failed_ejections))
+            return ";".join(str(k) for k in sorted(p.failed_ejections))
         raise KeyError(column)
 
     def atmosphere(self, table: AtmosphereTable, site_altitude_m: float) -> AtmosphereTable:
@@ -228,8 +209,8 @@ def draw_run(model: UncertaintyModel, seed: int, index: int, declination_deg: fl
     ``mission`` (when given) adds the draws of its further motors and failures."""
     if index == 0:
         if mission is not None and len(motor_keys(mission)) > 1:
-            return RunDraw(0, declination_deg=declination_deg,
-                           motor_thrust=tuple((key, 1.0) for key in motor_keys(mission)))
+            return RunDraw(0, Perturbation(motor_thrust=tuple((key, 1.0) for key in motor_keys(mission))),
+                           declination_deg=declination_deg)
         return RunDraw(0, declination_deg=declination_deg)
     rng = rng_for_run(seed, index)
     inf = np.inf
@@ -246,7 +227,8 @@ def draw_run(model: UncertaintyModel, seed: int, index: int, declination_deg: fl
     if not model.wind.is_zero:
         wind_x, wind_y = model.wind.draw(rng)
     if mission is None:
-        return RunDraw(index, cd, cn, cp, main, drogue, thrust, dec, wind_x, wind_y)
+        return RunDraw(index, Perturbation(cd_mult=cd, cna_mult=cn, cp_arm_mult=cp, thrust_mult=thrust,
+                                           drogue_mult=drogue, main_mult=main), dec, wind_x, wind_y)
     keys = motor_keys(mission)
     motor_thrust: tuple = ()
     if len(keys) > 1:
@@ -258,4 +240,6 @@ def draw_run(model: UncertaintyModel, seed: int, index: int, declination_deg: fl
                       if model.ignition_failure > 0.0 and float(rng.random()) < model.ignition_failure)
     failed = frozenset(k for k in _ejection_stages(mission)
                        if model.ejection_failure > 0.0 and float(rng.random()) < model.ejection_failure)
-    return RunDraw(index, cd, cn, cp, main, drogue, thrust, dec, wind_x, wind_y, motor_thrust, unlit, failed)
+    perturbation = Perturbation(cd_mult=cd, cna_mult=cn, cp_arm_mult=cp, thrust_mult=thrust, drogue_mult=drogue,
+                                main_mult=main, unlit_motors=unlit, failed_ejections=failed, motor_thrust=motor_thrust)
+    return RunDraw(index, perturbation, dec, wind_x, wind_y)

@@ -50,18 +50,19 @@ def test_defaults_and_overrides(mission, tmp_path):
 def test_run_zero_is_nominal_and_draws_are_reproducible(mission):
     model = uncertainty_model(mission)
     nominal = draw_run(model, 9, 0, 2.0)
-    assert nominal.perturbation() == type(nominal.perturbation())()
+    assert nominal.perturbation == type(nominal.perturbation)()
     assert nominal.declination_deg == 2.0 and nominal.wind_x is None
     a, b = draw_run(model, 9, 5, 2.0), draw_run(model, 9, 5, 2.0)
-    assert a.perturbation() == b.perturbation() and np.array_equal(a.wind_x, b.wind_x)
-    assert draw_run(model, 10, 5, 2.0).cd_mult != a.cd_mult
+    assert a.perturbation == b.perturbation and np.array_equal(a.wind_x, b.wind_x)
+    assert draw_run(model, 10, 5, 2.0).perturbation.cd_mult != a.perturbation.cd_mult
 
 
 def test_sample_statistics_match_the_model(mission):
     model = uncertainty_model(mission)
     n = 4000
     draws = [draw_run(model, 123, i, 2.0) for i in range(1, n + 1)]
-    table = np.array([[d.cd_mult, d.cna_mult, d.cp_arm_mult, d.main_mult, d.drogue_mult, d.thrust_mult, d.declination_deg]
+    table = np.array([[d.perturbation.cd_mult, d.perturbation.cna_mult, d.perturbation.cp_arm_mult, d.perturbation.main_mult,
+                        d.perturbation.drogue_mult, d.perturbation.thrust_mult, d.declination_deg]
                       for d in draws])
     t = _truncated_sd_factor()
     expected_mean = np.array([1, 1, 1, 1, 1, 1, 2.0])
@@ -78,10 +79,10 @@ def test_sample_statistics_match_the_model(mission):
 
 def test_cp_arm_multiplier_never_flips_the_margin(mission):
     model = uncertainty_model(mission, {"cp_mult": 0.8})
-    arms = np.array([draw_run(model, 3, i, 2.0).cp_arm_mult for i in range(1, 2001)])
+    arms = np.array([draw_run(model, 3, i, 2.0).perturbation.cp_arm_mult for i in range(1, 2001)])
     assert np.all(arms > 0) and arms.min() < 0.2  # truncated, not clipped far from 0
 
 
 def test_zero_model_draws_nominal(mission):
     d = draw_run(zero_model(), 1, 17, 2.0)
-    assert d.perturbation() == type(d.perturbation())() and d.declination_deg == 2.0 and d.wind_x is None
+    assert d.perturbation == type(d.perturbation)() and d.declination_deg == 2.0 and d.wind_x is None
