@@ -1,13 +1,14 @@
 """The component tree of an OpenRocket design and the reading of its values.
 
-``<rocket><subcomponents><stage>…`` (``../reference/openrocket/SCHEMA.md`` §4) becomes a
-tree of :class:`Component`. Element names are the component kinds; ``boosterset`` (the old
+``<rocket><subcomponents><stage>…`` (each component's children in its
+``<subcomponents>``) becomes a tree of :class:`Component`. Element names are the component kinds; ``boosterset`` (the old
 name) is read as ``parallelstage``. An unknown element under ``<subcomponents>`` is
 skipped with its whole subtree and a warning, as OpenRocket does (``ComponentHandler``).
 
-Values: OpenRocket stores SI (m, kg, kg/m³ …) and degrees for component angles (§3), so
+Values: OpenRocket stores SI (m, kg, kg/m³ …) and degrees for component angles, so
 the only conversions are deg → the unit asked for and radius → diameter, done by the
-callers. :class:`Values` reads one file's numbers, never clamps: a non-number, NaN or
+callers. :class:`Values` (on :class:`~rocketsim.importers.xml_values.XmlValues`, which the
+Rocksim reader shares) reads one file's numbers, never clamps: a non-number, NaN or
 infinity, a negative size or an absurd magnitude (:data:`MAX_LENGTH_M` …) is a
 :class:`~rocketsim.errors.Problem` naming the element path (``rocket/stage[1]/bodytube[2]/
 length``); all problems of a file are reported together.
@@ -15,15 +16,16 @@ length``); all problems of a file are reported together.
 
 from __future__ import annotations
 
-import math
 import re
 import xml.etree.ElementTree as ET
 from collections import Counter
 from dataclasses import dataclass, field
 
-from rocketsim.errors import InputError, Problem
+from rocketsim.errors import InputError
+from rocketsim.importers.xml_values import Skip, XmlValues, text_of  # noqa: F401 (Skip: what the ork_* modules catch)
 
-#: Component element → kind (a literal registry; SCHEMA.md §4 "Element name → Java class").
+#: Component element → kind (a literal registry of OpenRocket's element names, one per
+#: component class).
 COMPONENT_KINDS: dict[str, str] = {
     **{k: k for k in (
         "stage", "nosecone", "bodytube", "transition", "trapezoidfinset", "ellipticalfinset", "freeformfinset",
@@ -48,10 +50,6 @@ MAX_DENSITY = {"bulk": 1.0e5, "surface": 1.0e3, "line": 1.0e3}
 MAX_INSTANCES = 1000
 
 
-class Skip(Exception):
-    """Raised after a problem is recorded: the reading of the current item stops there."""
-
-
 @dataclass(eq=False)
 class Component:
     """One component element: ``kind`` (see :data:`COMPONENT_KINDS`), its element, path
@@ -70,8 +68,8 @@ class Component:
         return f"{self.kind} {self.name!r}"
 
     def child_text(self, tag: str) -> str | None:
-        child = self.elem.find(tag)
-        return None if child is None or child.text is None else child.text.strip()
+        """The stripped text of child element ``tag`` (None: absent or empty)."""
+        return text_of(self.elem, tag)
 
     def stage(self) -> "Component | None":
         """The axial stage this component belongs to (None for the rocket)."""
@@ -81,31 +79,10 @@ class Component:
         return node
 
 
-@dataclass
-class Values:
-    """Reads numbers, flags and words of one file; records problems and warnings."""
-
-    source: str
-    problems: list[Problem] = field(default_factory=list)
-    warnings: list[str] = field(default_factory=list)
-
-    def fail(self, where: str, message: str) -> Skip:
-        self.problems.append(Problem(self.source, where, message))
-        return Skip(message)
-
-    def warn(self, message: str) -> None:
-        if message not in self.warnings:
-            self.warnings.append(message)
-
-    def parse(self, text: str, where: str) -> float:
-        """A finite number (Java ``Double.parseDouble`` syntax, as OpenRocket writes it)."""
-        try:
-            value = float(text)
-        except ValueError:
-            raise self.fail(where, f"not a number: {text[:40]!r}") from None
-        if not math.isfinite(value):
-            raise self.fail(where, f"not a finite number: {text[:40]!r}")
-        return value
+class Values(XmlValues):
+    """Reads numbers, flags and words of one OpenRocket file (SI as stored); records
+    problems and warnings. Adds to :class:`XmlValues` the magnitude limits and the element
+    paths of the component tree."""
 
     def number(self, comp: Component | ET.Element, tag: str, default: float | None = None, *,
                kind: str = "length", minimum: float | None = 0.0, positive: bool = False) -> float:
@@ -114,8 +91,7 @@ class Values:
         elem = comp.elem if isinstance(comp, Component) else comp
         base = comp.where if isinstance(comp, Component) else elem.tag
         where = f"{base}/{tag}"
-        child = elem.find(tag)
-        text = (child.text or "").strip() if child is not None else ""
+        text = text_of(elem, tag) or ""
         if not text:
             if default is None:
                 raise self.fail(where, "missing")
@@ -127,8 +103,8 @@ class Values:
         """``value`` after the sign and magnitude checks of :meth:`number`."""
         if positive and value <= 0.0:
             raise self.fail(where, f"must be > 0, got {value:g}")
-        if minimum is not None and value < minimum:
-            raise self.fail(where, f"must be >= {minimum:g}, got {value:g}")
+        if minimum is not None:
+            self.at_least(value, minimum, where)
         limit = {"length": MAX_LENGTH_M, "mass": MAX_MASS_KG, "angle": 3600.0, "time": 1.0e6,
                  "ratio": 1.0e6, "count": float(MAX_INSTANCES), "altitude": 1.0e6}[kind]
         if abs(value) > limit:
@@ -139,7 +115,7 @@ class Values:
         """An ``auto``-able value: (is automatic, the stored number or None).
 
         ``auto 0.0125`` (1.8+) is automatic with its last computed value; plain ``auto``
-        carries no number (SCHEMA.md §4 "auto values"); a number alone is fixed."""
+        carries no number (older files); a number alone is fixed."""
         text = comp.child_text(tag)
         if text is None or not text:
             return False, None
@@ -153,8 +129,7 @@ class Values:
 
     def flag(self, comp: Component | ET.Element, tag: str, default: bool = False) -> bool:
         elem = comp.elem if isinstance(comp, Component) else comp
-        child = elem.find(tag)
-        text = (child.text or "").strip().lower() if child is not None else ""
+        text = (text_of(elem, tag) or "").lower()
         if not text:
             return default
         if text in ("true", "false"):
@@ -165,8 +140,7 @@ class Values:
     def integer(self, comp: Component, tag: str, default: int, *, lo: int = 1, hi: int = MAX_INSTANCES) -> int:
         value = self.number(comp, tag, float(default), kind="count", minimum=None)
         where = f"{comp.where}/{tag}"
-        if value != int(value):
-            raise self.fail(where, f"must be a whole number, got {value:g}")
+        self.whole(value, where)
         if not lo <= value <= hi:
             raise self.fail(where, f"must be {lo}..{hi}, got {int(value)}")
         return int(value)
@@ -189,7 +163,7 @@ def design_name(root: ET.Element, fallback: str) -> str:
 
 def file_version(root: ET.Element, values: Values) -> int:
     """The ``version`` attribute as OpenRocket keeps it: major·100 + minor, so "1.10"
-    (110) is newer than "1.9" (109) (SCHEMA.md §2). Unknown versions only warn."""
+    (110) is newer than "1.9" (109). Unknown versions only warn."""
     text = (root.get("version") or "").strip()
     match = re.fullmatch(r"(\d{1,3})\.(\d{1,2})", text)
     if match is None:

@@ -1,6 +1,7 @@
 """The Rocksim design as read: its value types (stages, parts, pods, motor mounts) and the
 :class:`Reader` of one ``.rkt`` element's fields in SI (every stored unit goes through
-:data:`FIELD_UNITS` → :data:`UNIT_FACTORS`). :mod:`rocketsim.importers.rkt` parses a file
+:data:`FIELD_UNITS` → :data:`UNIT_FACTORS`; the checks it shares with the OpenRocket
+reader are :class:`~rocketsim.importers.xml_values.XmlValues`). :mod:`rocketsim.importers.rkt` parses a file
 into these; :mod:`rocketsim.importers.rkt_parts` builds the parts.
 """
 
@@ -9,15 +10,18 @@ from __future__ import annotations
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from typing import ClassVar
 
-from rocketsim.errors import InputError, Problem
+from rocketsim.errors import InputError
+from rocketsim.importers.xml_values import Skip, XmlValues, text_of
 from rocketsim.values.mission import MassOverrides
 from rocketsim.values.parts import Part
 
 #: File unit → SI factor.
 UNIT_FACTORS: dict[str, float] = {"mm": 1e-3, "g": 1e-3, "m": 1.0, "rad": 1.0, "1": 1.0}
 
-#: Rocksim field → the unit it is stored in (SCHEMA.md §2). Fields not listed are unitless.
+#: Rocksim field → the unit it is stored in (Rocksim stores lengths in mm and masses in g).
+#: Fields not listed are unitless.
 FIELD_UNITS: dict[str, str] = {
     **{k: "mm" for k in (
         "Len", "OD", "ID", "BaseDia", "FrontDia", "RearDia", "Xb", "KnownCG", "CalcCG", "RadialLoc",
@@ -25,7 +29,7 @@ FIELD_UNITS: dict[str, str] = {
         "Width", "MotorDia", "EngineOverhang", "Stage3CG", "Stage2CGAlone", "Stage1CGAlone", "WallThickness",
     )},
     **{k: "g" for k in ("KnownMass", "CalcMass", "Stage3Mass", "Stage2Mass", "Stage1Mass")},
-    # Rocket-level BarromanXN list is mm (SCHEMA §2); DeployAltitude: m (inferred, no example > 0).
+    # Rocket-level BarromanXN list is mm; DeployAltitude: m (inferred, no example > 0).
     "BarromanXN": "mm",
     "DeployAltitude": "m",
     "RadialAngle": "rad",
@@ -104,31 +108,23 @@ class RocksimDesign:
     rail_angle_deg: float | None = None
 
 
-class PartSkipped(Exception):
+class PartSkipped(Skip):
     """Raised inside a part builder after its problem was recorded; the walk goes on."""
 
 
-@dataclass
-class Reader:
-    """Reads numbers and flags from one file, recording problems and warnings (per call of
-    :func:`parse_rkt_bytes`; nothing global)."""
+class Reader(XmlValues):
+    """Reads numbers and flags from one Rocksim file in SI, recording problems and warnings
+    (per call of :func:`~rocketsim.importers.rkt.parse_rkt_bytes`; nothing global). Adds to
+    :class:`XmlValues` the stored units (:data:`FIELD_UNITS`) and Rocksim's computed fields."""
 
-    source: str
-    problems: list[Problem] = field(default_factory=list)
-    warnings: list[str] = field(default_factory=list)
-
-    def fail(self, where: str, message: str) -> PartSkipped:
-        """Record a problem and return the exception that skips the current part."""
-        self.problems.append(Problem(self.source, where, message))
-        return PartSkipped(message)
+    skip: ClassVar[type[Skip]] = PartSkipped
 
     def raw(self, elem: ET.Element, name: str, where: str, default: float | None = None) -> float:
         """A field as a finite number in the file's own unit (``default`` when absent).
 
         Rocksim's computed fields (``Calc*``: its own results, not inputs) that do not parse
         (``nan.``) are ignored with a warning and read as absent."""
-        child = elem.find(name)
-        text = child.text.strip() if child is not None and child.text else ""
+        text = text_of(elem, name) or ""
         if text and name.startswith("Calc"):
             try:
                 value = float(text)
@@ -141,12 +137,7 @@ class Reader:
             if default is None:
                 raise self.fail(f"{where}/{name}", "missing (a design needs its geometry; is this a stripped file?)")
             return default
-        try:
-            value = float(text)
-        except ValueError:
-            raise self.fail(f"{where}/{name}", f"not a number: {text[:40]!r}") from None
-        if not math.isfinite(value):
-            raise self.fail(f"{where}/{name}", f"not a finite number: {text[:40]!r}")
+        value = self.parse(text, f"{where}/{name}")
         if abs(value) > 1e9:  # mm or g: a million km or a thousand tonnes is no design
             raise self.fail(f"{where}/{name}", f"absurd value {value:g}; not a real design")
         return value
@@ -159,18 +150,15 @@ class Reader:
         if value == math.inf:  # absent (or an ignored computed field): the default, already SI
             return float(default)
         unit = FIELD_UNITS.get(name, "1")
-        if nonneg and value < 0.0:
-            raise self.fail(f"{where}/{name}", f"must be >= 0, got {value:g} {unit}")
+        if nonneg:
+            self.at_least(value, 0.0, f"{where}/{name}", unit)
         return value * UNIT_FACTORS[unit]
 
     def flag(self, elem: ET.Element, name: str, where: str, default: int = 0) -> int:
         """An integer code or flag (``ShapeCode``, ``LocationMode``, ``UseKnownCG``...)."""
-        value = self.raw(elem, name, where, float(default))
-        if value != int(value):
-            raise self.fail(f"{where}/{name}", f"must be a whole number, got {value:g}")
-        return int(value)
+        return self.whole(self.raw(elem, name, where, float(default)), f"{where}/{name}")
 
     def text(self, elem: ET.Element, name: str, default: str = "") -> str:
         """A text field (CDATA included), stripped."""
-        child = elem.find(name)
-        return child.text.strip() if child is not None and child.text else default
+        found = text_of(elem, name)
+        return default if found is None else found
