@@ -1,6 +1,8 @@
 """Units, descriptions and examples of the mission keys, for :mod:`rocketsim.mission.docs`.
 
-Keyed by ``Model.key`` (the schema class name, e.g. ``LaunchSchema.declination``) where a key
+The part keys' units and descriptions are not here: they come with the parts
+(:data:`rocketsim.values.part_keys.PART_KEY_INFO`, through the schema's Field
+descriptions). Keyed by ``Model.key`` (the schema class name, e.g. ``LaunchSchema.declination``) where a key
 means different things in different tables, else by the bare ``key``. A key missing here
 still appears in ``docs/mission.md`` (with "—" and an example made from its type); add it
 here (or a ``description`` on the schema's Field) to say more.
@@ -11,11 +13,8 @@ from __future__ import annotations
 #: Units by ``Model.key`` or by ``key`` (SI throughout; "—" = no unit).
 UNITS: dict[str, str] = {
     "rail_length": "m", "declination": "deg", "bearing": "deg", "latitude": "deg", "longitude": "deg",
-    "altitude": "m", "speed": "m/s", "from": "deg", "length": "m", "diameter": "m", "inner_diameter": "m",
-    "outer_diameter": "m", "upstream_diameter": "m", "downstream_diameter": "m", "mass": "kg", "position": "m",
-    "radial_position": "m", "area": "m²", "cd_s": "m²", "lag": "s", "delay": "s", "width": "m",
-    "root_chord": "m", "tip_chord": "m", "sweep": "m", "span": "m", "points": "m", "thickness": "m",
-    "cant": "deg", "height": "m", "main_altitude": "m", "separation_time": "s", "ignition_delay": "s",
+    "altitude": "m", "speed": "m/s", "from": "deg", "mass": "kg", "position": "m", "radial_position": "m",
+    "delay": "s", "main_altitude": "m", "separation_time": "s", "ignition_delay": "s",
     "cna": "1/rad", "xcp": "m", "cg": "m", "ixx": "kg·m²", "izz": "kg·m²", "finish": "m (a number) or a class",
     "cd_mach": "Mach, —", "cd_mach_power_on": "Mach, —", "cd_scale": "—",
     "AtmosphereSchema.time": "UTC", "SeparationSchema.time": "s", "DeploySchema.altitude": "m",
@@ -24,7 +23,7 @@ UNITS: dict[str, str] = {
     "min_static_margin": "cal", "min_rail_exit_speed": "m/s", "max_deployment_speed": "m/s",
     "max_landing_speed": "m/s", "max_deployment_climb": "m/s", "thrust": "σ, fraction", "MonteSchema.declination": "deg (σ)",
     "cd_mult": "σ, fraction", "cp_mult": "σ, fraction", "cn_mult": "σ, fraction", "cdd_mult": "σ, fraction",
-    "cdp_mult": "σ, fraction", "wind_scale": "—", "ignition_failure": "probability", "cd_override": "— (on the reference area)",
+    "cdp_mult": "σ, fraction", "wind_scale": "—", "ignition_failure": "probability",
     "ejection_failure": "probability",
 }
 
@@ -50,22 +49,8 @@ DESCRIPTIONS: dict[str, str] = {
     "aero": "aerodynamic model and overrides", "overrides": "airframe mass properties without the motor",
     "RocketSchema.finish": "surface finish of every part (a part may set its own)",
     "StageSchema.finish": "surface finish of every part of the stage",
-    "finish": "this part's surface finish (default: the rocket's)",
-    "type": "the part type", "shape": "the shape", "exponent": "power-law exponent (shape = \"power\")",
-    "length": "length along the axis", "diameter": "outer diameter", "mass": "mass of the part",
-    "position": "nose tip of the complete rocket to the part's foremost point",
-    "name": "a label for tables and plots", "surface": "true: part of the outer skin (has drag)",
-    "inner_diameter": "inner diameter", "outer_diameter": "outer diameter",
-    "upstream_diameter": "diameter at the front", "downstream_diameter": "diameter at the back",
-    "radial_position": "distance from the rocket's axis",
-    "role": "drogue (opens at apogee) or main (opens at [recovery] main_altitude)",
-    "cd": "drag coefficient", "area": "canopy reference area", "cd_s": "drag area Cd·S instead of cd and area",
-    "lag": "time from trigger to full drag", "deploy": "when the device opens (default: the toolbox's rule)",
-    "width": "streamer width", "count": "how many", "root_chord": "root chord", "tip_chord": "tip chord",
-    "sweep": "leading-edge sweep distance, root to tip", "span": "fin span (height) from the body",
-    "points": "outline [x, y] from the root's leading edge, x aft, y outward",
-    "thickness": "fin thickness", "profile": "fin cross-section", "cant": "fin cant angle",
-    "height": "button height", "event": "the event that triggers it",
+    "radial_position": "distance from the rocket's axis", "count": "how many",
+    "event": "the event that triggers it",
     "DeploySchema.altitude": "altitude above the pad (event \"altitude\")",
     "DeploySchema.delay": "seconds after the event",
     "IgnitionSchema.delay": "seconds after the event", "SeparationSchema.delay": "seconds after the event",
@@ -103,7 +88,6 @@ DESCRIPTIONS: dict[str, str] = {
     "wind_sigma": "wind Gaussian process covariance file (15×15)", "wind_scale": "scale of the wind perturbation",
     "ignition_failure": "probability that an air-start fails to light",
     "ejection_failure": "probability that a deployment fails",
-    "cd_override": "a constant drag coefficient that replaces this part's computed drag (see Drag overrides above)",
 }
 
 #: Examples (TOML values) by ``Model.key`` or by ``key``.

@@ -1,34 +1,53 @@
-"""Pydantic schema of the mission TOML (DESIGN §2): shape and types, nothing physical.
+"""Pydantic schema of the mission TOML (docs/mission.md): shape and types, nothing physical.
 
 Every table forbids unknown keys. Cross-field physics checks (fins that a root chord
 cannot carry, a motor beyond the aft end, ...) are in :mod:`rocketsim.mission.checks`;
 turning both kinds of fault into one line per problem is :mod:`rocketsim.mission.loader`'s
 job. Field names are the TOML keys; units are SI, angles in degrees.
+
+The part models (``NoseSchema`` … ``TubeFinsSchema``) are built from the part dataclasses
+(:func:`rocketsim.values.parts.file_keys`: keys, types, defaults, units, ranges and
+descriptions), plus the two cross-field rules a dataclass cannot state (a parachute's drag
+given once, a fin set's planform keys).
 """
 
 from __future__ import annotations
 
+import types
+import typing
 from datetime import date, datetime
-from typing import Annotated, Literal, Union
+from typing import Annotated, Any, Literal, Optional, Union
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
-PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+from rocketsim.values import parts as p
+from rocketsim.values.part_keys import (DURATION, LENGTH, MASS, MAX_MASS_KG, MAX_POSITION_M, MAX_TIME_S,
+                                        NONNEGATIVE_LENGTH, PART_KEY_INFO, POSITION, POSITIVE, SIGNED_LENGTH, Bounds)
+
+
+def bounded(kind: type, bounds: Bounds | None) -> Any:
+    """``kind`` (float or int) constrained to ``bounds`` (and, for a float, finite when the
+    bounds say so)."""
+    if bounds is None:
+        return kind
+    limits = {k: v for k, v in (("gt", bounds.gt), ("ge", bounds.ge), ("lt", bounds.lt), ("le", bounds.le)) if v is not None}
+    if kind is float and bounds.finite:
+        limits["allow_inf_nan"] = False
+    return Annotated[kind, Field(**limits)]
+
+
+PositiveFloat = bounded(float, POSITIVE)
 NonNegativeFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 
-# Bounds that no rocket reaches, so that a typo (1e300 for 0.3) is an input error rather
-# than an overflow deep in the mass properties or the kernel (issue 15).
-MAX_LENGTH_M = 100.0      # a part's length, diameter, span, ...
-MAX_POSITION_M = 1000.0   # a position along the axis
-MAX_MASS_KG = 1.0e5
-MAX_TIME_S = 1.0e4        # delays, event times
-Length = Annotated[float, Field(gt=0, le=MAX_LENGTH_M, allow_inf_nan=False)]
-NonNegativeLength = Annotated[float, Field(ge=0, le=MAX_LENGTH_M, allow_inf_nan=False)]
-SignedLength = Annotated[float, Field(ge=-MAX_LENGTH_M, le=MAX_LENGTH_M, allow_inf_nan=False)]
-Position = Annotated[float, Field(ge=-MAX_POSITION_M, le=MAX_POSITION_M, allow_inf_nan=False)]
-Mass = Annotated[float, Field(ge=0, le=MAX_MASS_KG, allow_inf_nan=False)]
-Duration = Annotated[float, Field(ge=0, le=MAX_TIME_S, allow_inf_nan=False)]
+# The bounds that no rocket reaches (MAX_LENGTH_M …) are the parts' own
+# (rocketsim.values.part_keys); the other tables use them too.
+Length = bounded(float, LENGTH)
+NonNegativeLength = bounded(float, NONNEGATIVE_LENGTH)
+SignedLength = bounded(float, SIGNED_LENGTH)
+Position = bounded(float, POSITION)
+Mass = bounded(float, MASS)
+Duration = bounded(float, DURATION)
 Altitude = Annotated[float, Field(ge=0, le=1.0e5, allow_inf_nan=False)]
 
 
@@ -78,80 +97,10 @@ FINISH_ROUGHNESS_M: dict[str, float] = {
 #: A surface finish: one of the named classes, or a roughness height in m.
 Finish = Literal["polished", "smooth", "regular", "unfinished", "rough"] | Annotated[float, Field(ge=0, lt=0.01, allow_inf_nan=False)]
 
-#: A part's own drag coefficient on the rocket's reference area, replacing the computed one.
-CdOverride = Annotated[float, Field(ge=0, le=100, allow_inf_nan=False)]
-
-NoseShapeName = Literal["conical", "ogive", "parabolic", "elliptical", "von_karman", "haack", "power"]
-
 
 class MissionInfoSchema(Strict):
     name: str = ""
     description: str = ""
-
-
-class NoseSchema(Strict):
-    type: Literal["nose"]
-    shape: NoseShapeName
-    length: Length
-    diameter: Length
-    mass: Mass
-    position: Position = 0.0
-    exponent: PositiveFloat | None = None
-    finish: Finish | None = None
-    cd_override: CdOverride | None = None
-    name: str = ""
-
-
-class CylinderSchema(Strict):
-    type: Literal["cylinder"]
-    surface: bool = False
-    length: Length
-    diameter: Length
-    mass: Mass
-    position: Position
-    finish: Finish | None = None
-    cd_override: CdOverride | None = None
-    name: str = ""
-
-
-class TubeSchema(Strict):
-    type: Literal["tube"]
-    surface: bool = True
-    length: Length
-    inner_diameter: NonNegativeLength
-    outer_diameter: Length
-    mass: Mass
-    position: Position
-    finish: Finish | None = None
-    cd_override: CdOverride | None = None
-    name: str = ""
-
-
-class ConeTransitionSchema(Strict):
-    type: Literal["cone_transition"]
-    surface: bool = True
-    upstream_diameter: NonNegativeLength
-    downstream_diameter: NonNegativeLength
-    length: Length
-    mass: Mass
-    position: Position
-    finish: Finish | None = None
-    cd_override: CdOverride | None = None
-    name: str = ""
-
-
-class TransitionSchema(ConeTransitionSchema):
-    type: Literal["transition"]  # type: ignore[assignment]
-    shape: NoseShapeName = "conical"
-    exponent: PositiveFloat | None = None
-
-
-class PointMassSchema(Strict):
-    type: Literal["point_mass"]
-    mass: Mass
-    position: Position
-    radial_position: NonNegativeLength = 0.0
-    name: str = ""
 
 
 class DeploySchema(Strict):
@@ -170,20 +119,11 @@ class DeploySchema(Strict):
         return self
 
 
-class ParachuteSchema(Strict):
-    type: Literal["parachute"]
-    role: Literal["drogue", "main"] | None = None
-    cd: Annotated[float, Field(gt=0, le=10, allow_inf_nan=False)] | None = None
-    area: Annotated[float, Field(gt=0, le=1.0e4, allow_inf_nan=False)] | None = None
-    cd_s: Annotated[float, Field(gt=0, le=1.0e4, allow_inf_nan=False)] | None = None
-    mass: Mass = 0.0
-    position: Position
-    lag: Duration = 0.0
-    deploy: DeploySchema | None = None
-    name: str = ""
+class _DragGivenOnce(Strict):
+    """The parachute's cross-field rule: its drag as cd_s, or as cd and area."""
 
     @model_validator(mode="after")
-    def _drag_given_once(self) -> "ParachuteSchema":
+    def _drag_given_once(self) -> "_DragGivenOnce":
         if self.cd_s is not None and (self.cd is not None or self.area is not None):
             raise ValueError("give either cd_s or cd and area, not both")
         if self.cd_s is None and (self.cd is None or self.area is None):
@@ -191,23 +131,7 @@ class ParachuteSchema(Strict):
         return self
 
 
-class StreamerSchema(Strict):
-    type: Literal["streamer"]
-    length: Length
-    width: Length
-    mass: Mass = 0.0
-    position: Position
-    cd: Annotated[float, Field(gt=0, le=10, allow_inf_nan=False)] | None = None
-    lag: Duration = 0.0
-    deploy: DeploySchema | None = None
-    name: str = ""
-
-
-#: A fin outline point [x, y] in m (x aft from the root's leading edge, y outward).
-FinPoint = Annotated[list[SignedLength], Field(min_length=2, max_length=2)]
-
-
-#: The planform keys each fin shape needs (DESIGN §2.1).
+#: The planform keys each fin shape needs (docs/mission.md, the finset part).
 FIN_SHAPE_KEYS: dict[str, tuple[str, ...]] = {
     "trapezoidal": ("root_chord", "tip_chord", "sweep", "span"),
     "elliptical": ("root_chord", "span"),
@@ -215,26 +139,11 @@ FIN_SHAPE_KEYS: dict[str, tuple[str, ...]] = {
 }
 
 
-class FinSetSchema(Strict):
-    type: Literal["finset"]
-    count: Annotated[int, Field(ge=1, le=16)]
-    shape: Literal["trapezoidal", "elliptical", "freeform"] = "trapezoidal"
-    root_chord: Length | None = None
-    tip_chord: NonNegativeLength | None = None
-    sweep: SignedLength | None = None
-    span: Length | None = None
-    points: Annotated[list[FinPoint], Field(min_length=3, max_length=1000)] | None = None
-    thickness: Length
-    profile: Literal["square", "rounded", "airfoil"] | None = None
-    cant: Annotated[float, Field(ge=-15, le=15)] = 0.0
-    mass: Mass
-    position: Position
-    finish: Finish | None = None
-    cd_override: CdOverride | None = None
-    name: str = ""
+class _KeysOfShape(Strict):
+    """The fin set's cross-field rule: the planform keys of its shape, and no others."""
 
     @model_validator(mode="after")
-    def _keys_of_shape(self) -> "FinSetSchema":
+    def _keys_of_shape(self) -> "_KeysOfShape":
         # Missing keys are reported per key by the loader (fin_keys_missing), with the
         # other schema errors; this catches keys that do not belong to the shape.
         needs = FIN_SHAPE_KEYS[self.shape]
@@ -247,41 +156,57 @@ class FinSetSchema(Strict):
         return self
 
 
-class LaunchLugSchema(Strict):
-    type: Literal["launch_lug"]
-    length: Length
-    outer_diameter: Length
-    inner_diameter: NonNegativeLength
-    count: Annotated[int, Field(ge=1, le=16)] = 1
-    mass: Mass = 0.0
-    position: Position
-    finish: Finish | None = None
-    cd_override: CdOverride | None = None
-    name: str = ""
+def _key_annotation(key: p.FileKey) -> Any:
+    """The pydantic type of one part key, from its dataclass type and range: a number gets
+    its bounds, ``finish`` the finish classes, ``deploy`` its table, ``points`` the outline's
+    rows; a key the file may leave out as None is optional."""
+    members = [m for m in typing.get_args(key.hint) or (key.hint,)] \
+        if typing.get_origin(key.hint) in (Union, types.UnionType) else [key.hint]
+    optional = type(None) in members or (not key.required and key.default is None)
+    (base,) = [m for m in members if m is not type(None)]
+    info = key.info
+    if key.name == "finish":
+        annotation: Any = Finish
+    elif base is p.DeployTrigger:
+        annotation = DeploySchema
+    elif base in (float, int):
+        annotation = bounded(base, info.bounds)
+    elif typing.get_origin(base) is tuple:  # fin outline points: [[x, y], ...] in the file
+        point = Annotated[list[bounded(float, info.bounds)], Field(min_length=2, max_length=2)]
+        fewest, most = info.items
+        annotation = Annotated[list[point], Field(min_length=fewest, max_length=most)]
+    else:  # Literal, bool, str
+        annotation = base
+    return Optional[annotation] if optional else annotation
 
 
-class RailButtonSchema(Strict):
-    type: Literal["rail_button"]
-    count: Annotated[int, Field(ge=1, le=16)] = 2
-    diameter: Length
-    height: Length
-    mass: Mass = 0.0
-    position: Position
-    cd_override: CdOverride | None = None
-    name: str = ""
+def _part_schema(type_name: str, model_name: str, base: type[Strict] = Strict) -> type[Strict]:
+    """The pydantic model of part type ``type_name``: ``type``, then the keys of
+    :func:`rocketsim.values.parts.file_keys` not already in ``base``."""
+    type_info = PART_KEY_INFO["type"]
+    fields: dict[str, Any] = {"type": (Literal[type_name], Field(description=type_info.doc))}
+    for key in p.file_keys(type_name):
+        if key.name in base.model_fields:
+            continue
+        extra = {"unit": key.info.unit} if key.info.unit else None
+        default = ... if key.required else key.default
+        fields[key.name] = (_key_annotation(key), Field(default, description=key.info.doc, json_schema_extra=extra))
+    return create_model(model_name, __base__=base, __module__=__name__, **fields)
 
 
-class TubeFinsSchema(Strict):
-    type: Literal["tube_fins"]
-    count: Annotated[int, Field(ge=1, le=16)]
-    length: Length
-    outer_diameter: Length
-    inner_diameter: NonNegativeLength
-    mass: Mass
-    position: Position
-    finish: Finish | None = None
-    cd_override: CdOverride | None = None
-    name: str = ""
+NoseSchema = _part_schema("nose", "NoseSchema")
+CylinderSchema = _part_schema("cylinder", "CylinderSchema")
+TubeSchema = _part_schema("tube", "TubeSchema")
+ConeTransitionSchema = _part_schema("cone_transition", "ConeTransitionSchema")
+#: A transition is a cone transition with a shape (its docs' examples are the cone's).
+TransitionSchema = _part_schema("transition", "TransitionSchema", ConeTransitionSchema)
+PointMassSchema = _part_schema("point_mass", "PointMassSchema")
+ParachuteSchema = _part_schema("parachute", "ParachuteSchema", _DragGivenOnce)
+StreamerSchema = _part_schema("streamer", "StreamerSchema")
+FinSetSchema = _part_schema("finset", "FinSetSchema", _KeysOfShape)
+LaunchLugSchema = _part_schema("launch_lug", "LaunchLugSchema")
+RailButtonSchema = _part_schema("rail_button", "RailButtonSchema")
+TubeFinsSchema = _part_schema("tube_fins", "TubeFinsSchema")
 
 
 PartSchema = Annotated[

@@ -1,4 +1,4 @@
-"""Write a commented mission TOML (DESIGN §2, §2.1, §2.2) from an imported design.
+"""Write a commented mission TOML (docs/mission.md) from an imported design.
 
 The importers (Rocksim, OpenRocket) describe the mission as plain data, a
 :class:`MissionPlan` of :class:`StagePlan` s holding :class:`PartEntry` s (a part type and
@@ -16,23 +16,17 @@ import json
 import math
 from dataclasses import dataclass, field
 
-#: Part type → TOML keys of a part dataclass in the order written (``name`` last); a
-#: literal registry used to describe rocketsim Part objects (the Rocksim importer).
+from rocketsim.mission.schema import FIN_SHAPE_KEYS
+from rocketsim.values.parts import PART_TYPES, FinSet, Parachute, Part, file_keys
+
+#: Part type → TOML keys of a part dataclass in the order written (``name``, last, is
+#: written separately): the part's own keys (:func:`rocketsim.values.parts.file_keys`).
 PART_KEYS: dict[str, tuple[str, ...]] = {
-    "nose": ("shape", "exponent", "length", "diameter", "mass", "position", "finish"),
-    "cylinder": ("surface", "length", "diameter", "mass", "position"),
-    "tube": ("surface", "length", "inner_diameter", "outer_diameter", "mass", "position", "finish"),
-    "cone_transition": ("surface", "upstream_diameter", "downstream_diameter", "length", "mass", "position"),
-    "transition": ("shape", "exponent", "surface", "upstream_diameter", "downstream_diameter", "length", "mass", "position"),
-    "point_mass": ("mass", "position", "radial_position"),
-    "parachute": ("role", "cd", "area", "cd_s", "mass", "position", "lag", "deploy"),
-    "streamer": ("length", "width", "cd", "mass", "position", "lag", "deploy"),
-    "finset": ("count", "shape", "root_chord", "tip_chord", "sweep", "span", "points", "thickness", "profile", "cant", "mass",
-               "position"),
-    "launch_lug": ("length", "outer_diameter", "inner_diameter", "count", "mass", "position"),
-    "rail_button": ("count", "diameter", "height", "mass", "position"),
-    "tube_fins": ("count", "length", "outer_diameter", "inner_diameter", "mass", "position"),
+    kind: tuple(key.name for key in file_keys(kind) if key.name != "name") for kind in PART_TYPES
 }
+
+#: A fin set's planform keys, of which each shape takes its own (``FIN_SHAPE_KEYS``).
+_PLANFORM_KEYS = ("root_chord", "tip_chord", "sweep", "span", "points")
 
 
 @dataclass(frozen=True)
@@ -124,21 +118,20 @@ def comment(text: str) -> str:
     return "# " + " ".join(clean.split())
 
 
-def part_entry_of(part: object, origin: str, note: str = "") -> PartEntry:
+def part_entry_of(part: Part, origin: str, note: str = "") -> PartEntry:
     """Describe a rocketsim Part dataclass through :data:`PART_KEYS`."""
-    kind = getattr(part, "type")
+    kind = part.type
     keys: dict[str, object] = {}
     skip: tuple[str, ...] = ()
-    if kind == "finset":  # each fin shape takes its own planform keys (DESIGN §2.1)
-        skip = {"trapezoidal": ("points",), "elliptical": ("tip_chord", "sweep", "points"),
-                "freeform": ("root_chord", "tip_chord", "sweep", "span")}[part.shape]
+    if isinstance(part, FinSet):  # each fin shape takes only its own planform keys
+        skip = tuple(k for k in _PLANFORM_KEYS if k not in FIN_SHAPE_KEYS[part.shape])
     for key in PART_KEYS[kind]:
-        value = getattr(part, key, None)
+        value = getattr(part, key)
         if value is None or key in skip:
             continue
         if key == "points":
             value = [[float(x), float(y)] for x, y in value]
-        if kind == "parachute" and key == "cd_s" and getattr(part, "cd", None) is not None and getattr(part, "area", None) is not None:
+        if isinstance(part, Parachute) and key == "cd_s" and part.cd is not None and part.area is not None:
             continue  # written as cd and area
         if key == "lag" and value == 0.0:
             continue
@@ -147,7 +140,7 @@ def part_entry_of(part: object, origin: str, note: str = "") -> PartEntry:
         if key == "deploy":
             value = {"event": value.event, "altitude": value.altitude, "delay": value.delay or None}
         keys[key] = float(value) if isinstance(value, float) else value
-    if getattr(part, "name", ""):
+    if part.name:
         keys["name"] = part.name
     return PartEntry(kind, keys, origin, note)
 

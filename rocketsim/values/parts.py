@@ -1,6 +1,11 @@
 """Rocket parts as frozen dataclasses: the eight part types of the toolbox manual §1.2.1,
-and the design details of DESIGN §2.1 (shaped transitions, fin shapes and profiles, launch
-lugs, rail buttons, tube fins, streamers) that drive the aerodynamic build-up.
+and the design details (shaped transitions, fin shapes and profiles, launch lugs, rail
+buttons, tube fins, streamers) that drive the aerodynamic build-up.
+
+These dataclasses are the one definition of a part: their fields are the part keys of
+the mission file (docs/mission.md), whose pydantic schema, the mission writer's keys and
+the reference docs are all made from them (:func:`file_keys`; what each key means is
+:data:`~rocketsim.values.part_keys.PART_KEY_INFO`).
 
 Conventions, used everywhere in rocketsim:
 
@@ -22,8 +27,12 @@ stage, because its mass and inertia vary in time.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import ClassVar, Literal, Union
+import dataclasses
+import typing
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Literal, Union
+
+from rocketsim.values.part_keys import FILE_DEFAULT, IN_FILE, NOT_IN_FILE, PART_KEY_INFO, KeyInfo, file_default
 
 NoseShape = Literal["conical", "ogive", "parabolic", "elliptical", "von_karman", "haack", "power"]
 
@@ -80,7 +89,7 @@ class Tube:
 @dataclass(frozen=True)
 class Transition:
     """A shoulder or boattail between two body diameters (upstream = forward), anywhere
-    along the body (DESIGN §2.1). ``shape`` is the profile between the two diameters, as
+    along the body. ``shape`` is the profile between the two diameters, as
     the nose shapes (``exponent`` only for ``"power"``); ``"conical"`` is the toolbox's
     cone transition. ``finish`` is the roughness height in m (None: the stage's)."""
 
@@ -118,7 +127,7 @@ DeployEvent = Literal["apogee", "altitude", "ejection", "time"]
 
 @dataclass(frozen=True)
 class DeployTrigger:
-    """When a recovery device opens (DESIGN §2.2 ``deploy``).
+    """When a recovery device opens (a part's ``deploy`` key).
 
     * ``"apogee"``: at apogee, plus ``delay`` s;
     * ``"altitude"``: descending through ``altitude`` m above the pad, plus ``delay`` s;
@@ -142,10 +151,10 @@ class Parachute:
     ``area`` are kept when the user gave them, for display only.
     """
 
-    cd_s: float
-    mass: float
+    cd_s: float = field(metadata=file_default(None))  # the file gives it, or cd and area
+    mass: float = field(metadata=file_default(0.0))
     position: float
-    role: ParachuteRole
+    role: ParachuteRole = field(metadata=file_default(None))  # the loader assigns the role left out
     lag: float = 0.0
     cd: float | None = None
     area: float | None = None
@@ -179,14 +188,14 @@ class Streamer:
 
     length: float
     width: float
-    mass: float
+    mass: float = field(metadata=file_default(0.0))
     position: float
-    cd_s: float
+    cd_s: float = field(metadata=NOT_IN_FILE)  # from cd, or Niskanen's estimate
     cd: float | None = None
     lag: float = 0.0
     name: str = ""
     deploy: DeployTrigger | None = None
-    role: ParachuteRole = "drogue"
+    role: ParachuteRole = field(default="drogue", metadata=NOT_IN_FILE)
     type: ClassVar[str] = "streamer"
 
 
@@ -196,7 +205,7 @@ FinProfile = Literal["square", "rounded", "airfoil"]
 
 @dataclass(frozen=True)
 class FinSet:
-    """Set of ``count`` fins (manual §1.2.1 ``finset``; DESIGN §2.1).
+    """Set of ``count`` fins (manual §1.2.1 ``finset``).
 
     ``sweep`` is the axial distance from the root leading edge to the tip leading edge.
     The body diameter at the fins is derived from the body geometry, never typed in.
@@ -210,10 +219,11 @@ class FinSet:
     """
 
     count: int
-    root_chord: float
-    tip_chord: float
-    sweep: float
-    span: float
+    # Each shape takes its own planform keys (schema.FIN_SHAPE_KEYS); the loader fills the rest.
+    root_chord: float = field(metadata=file_default(None))
+    tip_chord: float = field(metadata=file_default(None))
+    sweep: float = field(metadata=file_default(None))
+    span: float = field(metadata=file_default(None))
     thickness: float
     mass: float
     position: float
@@ -234,7 +244,7 @@ class LaunchLug:
     length: float
     outer_diameter: float
     inner_diameter: float
-    mass: float
+    mass: float = field(metadata=file_default(0.0))
     position: float
     count: int = 1
     name: str = ""
@@ -248,10 +258,10 @@ class RailButton:
     """``count`` rail buttons of ``diameter`` m standing ``height`` m off the body;
     ``mass`` is the mass of all of them."""
 
-    count: int
+    count: int = field(metadata=file_default(2))  # a rail needs two
     diameter: float
     height: float
-    mass: float
+    mass: float = field(metadata=file_default(0.0))
     position: float
     name: str = ""
     cd_override: float | None = None
@@ -279,7 +289,7 @@ RecoveryDevice = Union[Parachute, Streamer]
 
 Part = Union[Nose, Cylinder, Tube, Transition, PointMass, Parachute, Streamer, FinSet, LaunchLug, RailButton, TubeFins]
 
-#: TOML ``type`` string → part class; a literal registry, no reflection (STYLE §8).
+#: TOML ``type`` string → part class; a literal registry.
 PART_TYPES: dict[str, type] = {
     "nose": Nose,
     "cylinder": Cylinder,
@@ -294,3 +304,37 @@ PART_TYPES: dict[str, type] = {
     "rail_button": RailButton,
     "tube_fins": TubeFins,
 }
+
+#: Keys of a part class that one of its TOML types leaves out: the toolbox's cone
+#: transition has no shape.
+LEFT_OUT: dict[str, tuple[str, ...]] = {"cone_transition": ("shape", "exponent")}
+
+
+@dataclass(frozen=True)
+class FileKey:
+    """One key of a part table in the mission file: its name, the dataclass field's type
+    (``hint``), whether the file must give it, what leaving it out means, and its unit,
+    description and range (``info``)."""
+
+    name: str
+    hint: Any
+    required: bool
+    default: Any
+    info: KeyInfo
+
+
+def file_keys(type_name: str) -> tuple[FileKey, ...]:
+    """The keys of TOML part type ``type_name`` (besides ``type``), in dataclass field
+    order with ``name`` last: what the schema checks, the writer emits and the docs list."""
+    cls = PART_TYPES[type_name]
+    hints = typing.get_type_hints(cls)
+    keys = []
+    for f in dataclasses.fields(cls):
+        if f.metadata.get(IN_FILE, True) is False or f.name in LEFT_OUT.get(type_name, ()):
+            continue
+        if FILE_DEFAULT in f.metadata:
+            required, default = False, f.metadata[FILE_DEFAULT]
+        else:
+            required, default = f.default is dataclasses.MISSING, (None if f.default is dataclasses.MISSING else f.default)
+        keys.append(FileKey(f.name, hints[f.name], required, default, PART_KEY_INFO[f.name]))
+    return tuple(sorted(keys, key=lambda k: k.name == "name"))
