@@ -1,4 +1,4 @@
-"""An OpenRocket design → a rocketsim mission plan (DESIGN §2, §2.1, §2.2, §2.3).
+"""An OpenRocket design → a rocketsim mission plan (the mission file of docs/mission.md).
 
 Stages: every active axial ``<stage>`` of the configuration is a ``[[stages]]`` entry,
 top first (OpenRocket numbers stages from the top too). A booster stage that never
@@ -46,10 +46,10 @@ from rocketsim.importers.ork_parts import BUILDERS, Context, finish_of, place, r
 from rocketsim.importers.ork_pods import merged_pods
 from rocketsim.importers.ork_staging import motor_entries, motor_ignition, separation_keys
 from rocketsim.importers.ork_tree import Component, Skip, walk
-from rocketsim.mission.writer import MissionPlan, PartEntry, StagePlan
+from rocketsim.mission.writer import PART_KEYS, MissionPlan, PartEntry, StagePlan
 
-#: Parts that take a ``finish`` key (DESIGN §2.1).
-_FINISHED = ("nose", "tube", "cylinder", "transition", "finset", "launch_lug", "tube_fins")
+#: Parts that take a ``finish`` key (the part definitions' own keys).
+_FINISHED = frozenset(kind for kind, keys in PART_KEYS.items() if "finish" in keys)
 
 
 @dataclass(frozen=True)
@@ -175,9 +175,9 @@ def _carried_masses(d: OrkDesign, g: Group, library: dict[int, LibraryMotor]) ->
     return out
 
 
-#: Part types that carry a ``cd_override`` (their own drag replaced, DESIGN §2.1 extension).
-_CD_OVERRIDABLE = {"nose", "tube", "cylinder", "transition", "cone_transition", "finset", "launch_lug", "rail_button",
-                   "tube_fins"}
+#: Part types that carry a ``cd_override`` (their own drag replaced; docs/mission.md, "Drag
+#: overrides").
+_CD_OVERRIDABLE = frozenset(kind for kind, keys in PART_KEYS.items() if "cd_override" in keys)
 
 
 def _drag_override(d: OrkDesign, g: Group, entries: list[PartEntry]) -> dict[str, object] | None:

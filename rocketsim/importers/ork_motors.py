@@ -1,4 +1,5 @@
-"""Flight configurations and motors of an OpenRocket design (``SCHEMA.md`` §7, §8).
+"""Flight configurations and motors of an OpenRocket design (the ``.ork`` file's
+``<motorconfiguration>`` and ``<motormount>`` elements).
 
 A ``<motorconfiguration configid=…>`` on the rocket names a configuration (``default``
 marks the selected one; ``<stage number active>`` leaves stages out of it). Motors sit in
@@ -228,7 +229,7 @@ BURN_TIME_MATCH_S = 0.002
 def look_up(use: MotorUse, search_dirs: list | None = None, burn_time: float | None = None) -> LibraryMotor:
     """Find ``use`` in rocketsim's motor library by manufacturer + designation.
 
-    The file stores no thrust curve (SCHEMA.md §7), and the library may hold several curves
+    The file stores no thrust curve (only its manufacturer, designation, delay and length), and the library may hold several curves
     of one motor (ThrustCurve.org's Estes B4 files differ by 19 % in impulse, 4.29 and 5.09
     N·s). When OpenRocket's stored simulation gives the motor's burn time (``burn_time``,
     s: burnout minus ignition, at the curve's last point), the library's choice stands if

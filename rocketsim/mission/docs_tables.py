@@ -37,7 +37,7 @@ DESCRIPTIONS: dict[str, str] = {
     "site": "launch site (latitude and longitude are needed by the weather sources and KML)",
     "latitude": "site latitude, north positive", "longitude": "site longitude, east positive",
     "SiteSchema.altitude": "pad altitude above mean sea level (ground level for the flight)",
-    "source": "where the atmosphere comes from (DESIGN §5)",
+    "source": "where the atmosphere comes from (docs/atmosphere.md)",
     "AtmosphereSchema.file": "the source's file (table, f214, era5, sounding); relative to the mission file",
     "files": "the source's files: metoffice { u, v, p_rho, p_theta, p_surface, temperature }, pp [ ... ]",
     "AtmosphereSchema.time": "the forecast time to use (metoffice, pp, era5)",

@@ -104,7 +104,7 @@ class MissionInfoSchema(Strict):
 
 
 class DeploySchema(Strict):
-    """When a recovery device opens (DESIGN §2.2)."""
+    """When a recovery device opens."""
 
     event: Literal["apogee", "altitude", "ejection", "time"]
     altitude: Altitude | None = None
@@ -137,6 +137,8 @@ FIN_SHAPE_KEYS: dict[str, tuple[str, ...]] = {
     "elliptical": ("root_chord", "span"),
     "freeform": ("points",),
 }
+#: Every planform key, of which each fin shape takes its own.
+FIN_PLANFORM_KEYS: tuple[str, ...] = ("root_chord", "tip_chord", "sweep", "span", "points")
 
 
 class _KeysOfShape(Strict):
@@ -149,8 +151,7 @@ class _KeysOfShape(Strict):
         needs = FIN_SHAPE_KEYS[self.shape]
         if any(getattr(self, k) is None for k in needs):
             raise ValueError(f"a {self.shape} fin set needs {', '.join(needs)}")
-        extra = [k for k in ("root_chord", "tip_chord", "sweep", "span", "points")
-                 if k not in needs and getattr(self, k) is not None]
+        extra = [k for k in FIN_PLANFORM_KEYS if k not in needs and getattr(self, k) is not None]
         if extra:
             raise ValueError(f"a {self.shape} fin set takes {', '.join(needs)}, not {', '.join(extra)}")
         return self
@@ -160,10 +161,10 @@ def _key_annotation(key: p.FileKey) -> Any:
     """The pydantic type of one part key, from its dataclass type and range: a number gets
     its bounds, ``finish`` the finish classes, ``deploy`` its table, ``points`` the outline's
     rows; a key the file may leave out as None is optional."""
-    members = [m for m in typing.get_args(key.hint) or (key.hint,)] \
-        if typing.get_origin(key.hint) in (Union, types.UnionType) else [key.hint]
+    union = typing.get_origin(key.hint) in (Union, types.UnionType)
+    members = typing.get_args(key.hint) if union else (key.hint,)
     optional = type(None) in members or (not key.required and key.default is None)
-    (base,) = [m for m in members if m is not type(None)]
+    (base,) = [m for m in members if m is not type(None)]  # a part field is one type, or it or None
     info = key.info
     if key.name == "finish":
         annotation: Any = Finish
@@ -229,7 +230,7 @@ PartSchema = Annotated[
 
 
 class IgnitionSchema(Strict):
-    """When a motor lights (DESIGN §2.2); ``delay`` s after the event."""
+    """When a motor lights; ``delay`` s after the event."""
 
     event: Literal["launch", "burnout", "separation", "time"]
     delay: Duration = 0.0
@@ -286,7 +287,7 @@ class RocketSchema(Strict):
 
 
 class SeparationSchema(Strict):
-    """When a stage below the top separates from the stack above it (DESIGN §2.2)."""
+    """When a stage below the top separates from the stack above it."""
 
     event: Literal["burnout", "time", "altitude"]
     delay: Duration = 0.0
@@ -321,7 +322,7 @@ class StagingSchema(Strict):
 
 
 class SafetySchema(Strict):
-    """``[safety]``: thresholds of the safety warnings (DESIGN §3)."""
+    """``[safety]``: thresholds of the safety warnings (docs/safety.md)."""
 
     min_static_margin: FiniteFloat = 1.0          # cal, at rail exit (low_stability)
     min_rail_exit_speed: NonNegativeFloat = 15.0  # m/s (low_rail_exit_speed)

@@ -16,17 +16,14 @@ import json
 import math
 from dataclasses import dataclass, field
 
-from rocketsim.mission.schema import FIN_SHAPE_KEYS
+from rocketsim.mission.schema import FIN_PLANFORM_KEYS, FIN_SHAPE_KEYS
 from rocketsim.values.parts import PART_TYPES, FinSet, Parachute, Part, file_keys
 
-#: Part type → TOML keys of a part dataclass in the order written (``name``, last, is
-#: written separately): the part's own keys (:func:`rocketsim.values.parts.file_keys`).
+#: Part type → TOML keys of a part dataclass in the order written (``name`` is written
+#: last, separately): the part's own keys (:func:`rocketsim.values.parts.file_keys`).
 PART_KEYS: dict[str, tuple[str, ...]] = {
     kind: tuple(key.name for key in file_keys(kind) if key.name != "name") for kind in PART_TYPES
 }
-
-#: A fin set's planform keys, of which each shape takes its own (``FIN_SHAPE_KEYS``).
-_PLANFORM_KEYS = ("root_chord", "tip_chord", "sweep", "span", "points")
 
 
 @dataclass(frozen=True)
@@ -124,7 +121,7 @@ def part_entry_of(part: Part, origin: str, note: str = "") -> PartEntry:
     keys: dict[str, object] = {}
     skip: tuple[str, ...] = ()
     if isinstance(part, FinSet):  # each fin shape takes only its own planform keys
-        skip = tuple(k for k in _PLANFORM_KEYS if k not in FIN_SHAPE_KEYS[part.shape])
+        skip = tuple(k for k in FIN_PLANFORM_KEYS if k not in FIN_SHAPE_KEYS[part.shape])
     for key in PART_KEYS[kind]:
         value = getattr(part, key)
         if value is None or key in skip:

@@ -219,7 +219,7 @@ class FinSet:
     """
 
     count: int
-    # Each shape takes its own planform keys (schema.FIN_SHAPE_KEYS); the loader fills the rest.
+    # The file gives only its shape's planform keys (docs/mission.md); the loader fills the rest.
     root_chord: float = field(metadata=file_default(None))
     tip_chord: float = field(metadata=file_default(None))
     sweep: float = field(metadata=file_default(None))
