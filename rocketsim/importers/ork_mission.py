@@ -1,4 +1,4 @@
-"""An OpenRocket design → a rocketsim mission plan (DESIGN §2, §2.1, §2.2, §2.3).
+"""An OpenRocket design → a rocketsim mission plan (the mission file of docs/mission.md).
 
 Stages: every active axial ``<stage>`` of the configuration is a ``[[stages]]`` entry,
 top first (OpenRocket numbers stages from the top too). A booster stage that never
@@ -40,16 +40,16 @@ from rocketsim.importers.ork_events import Simulation, choose_simulation, simula
 from rocketsim.importers.ork_groups import Group, inside, mass_only_roots, stage_groups
 from rocketsim.importers.ork_mass import MassItem, mass_items
 from rocketsim.importers.ork_launch import launch_settings
-from rocketsim.importers.ork_motors import Configuration, LibraryMotor, choose_configuration, configurations, look_up, motors_for
+from rocketsim.importers.ork_motors import LibraryMotor, OrkMotorConfiguration, choose_configuration, configurations, look_up, motors_for
 from rocketsim.importers.ork_overrides import inside_overridden, stage_override
 from rocketsim.importers.ork_parts import BUILDERS, Context, finish_of, place, radial_masses
 from rocketsim.importers.ork_pods import merged_pods
 from rocketsim.importers.ork_staging import motor_entries, motor_ignition, separation_keys
 from rocketsim.importers.ork_tree import Component, Skip, walk
-from rocketsim.mission.writer import MissionPlan, PartEntry, StagePlan
+from rocketsim.mission.writer import PART_KEYS, MissionPlan, PartEntry, StagePlan
 
-#: Parts that take a ``finish`` key (DESIGN §2.1).
-_FINISHED = ("nose", "tube", "cylinder", "transition", "finset", "launch_lug", "tube_fins")
+#: Parts that take a ``finish`` key (the part definitions' own keys).
+_FINISHED = frozenset(kind for kind, keys in PART_KEYS.items() if "finish" in keys)
 
 
 @dataclass(frozen=True)
@@ -70,7 +70,7 @@ class OrkImport:
     the airframe (no motors) mass (kg) and CG (m) as imported."""
 
     plan: MissionPlan
-    configuration: Configuration | None
+    configuration: OrkMotorConfiguration | None
     simulation: Simulation | None
     motors: tuple[MotorReport, ...]
     airframe_mass: float
@@ -175,9 +175,9 @@ def _carried_masses(d: OrkDesign, g: Group, library: dict[int, LibraryMotor]) ->
     return out
 
 
-#: Part types that carry a ``cd_override`` (their own drag replaced, DESIGN §2.1 extension).
-_CD_OVERRIDABLE = {"nose", "tube", "cylinder", "transition", "cone_transition", "finset", "launch_lug", "rail_button",
-                   "tube_fins"}
+#: Part types that carry a ``cd_override`` (their own drag replaced; docs/mission.md, "Drag
+#: overrides").
+_CD_OVERRIDABLE = frozenset(kind for kind, keys in PART_KEYS.items() if "cd_override" in keys)
 
 
 def _drag_override(d: OrkDesign, g: Group, entries: list[PartEntry]) -> dict[str, object] | None:
