@@ -2,31 +2,31 @@
 
 6-DOF state (13): position X (world, m, from the pad), attitude quaternion q (scalar
 first, body→world), linear momentum P (world, kg·m/s), angular momentum L (world,
-kg·m²/s) — manual §4, PHYSICS.md §1. 3-DOF state (6): X and P of a stage under canopy.
+kg·m²/s) — manual §4. 3-DOF state (6): X and P of a stage under canopy.
 
 The functions only read precomputed tables (mass/inertia/thrust vs time, drag vs α and
 Reynolds, the atmosphere vs altitude) and a parameter vector laid out as the ``P_*``
 indices of ``rocketsim.flight.layout``; they never allocate tables or touch Python objects. Forces and moments
-(PHYSICS.md §3, with its [Q] faults fixed):
+(manual §4, with the toolbox's faults noted below fixed):
 
-* air-relative velocity V = U − W, where W is the air's velocity (DESIGN §4);
+* air-relative velocity V = U − W, where W is the air's velocity (the wind, docs/atmosphere.md);
 * thrust along the axis, and the moment of off-axis thrust (a single off-axis motor, a
   cluster lit unevenly; INTAB1 columns 11–12, body axes); gravity g0·(R/(R+h))² with h above mean sea level;
 * drag from the DATCOM table Cd(α, Re) with compressibility K_D(M)
   (``rocketsim.aero.compressibility``): the zero-α part −Cd0·K_D·½ρ|V|²·A·cos α along the
-  axis (it opposes the axial airspeed, not the ground speed [Q fixed]); the rise
+  axis (it opposes the axial airspeed, not the ground speed as in the toolbox); the rise
   Cd(α) − Cd0 (Mandell's crossflow terms, α folded to [0, π/2] so tail-first flight is
   covered) as drag against the airspeed. An override Cd is used as given, along the axis.
   The crossflow rise overlaps the normal force's own induced drag, as in the toolbox; it
   matters only at large α (tumbling, ballistic descent), where crossflow dominates anyway;
 * normal force CNa·K_N(M)·½ρ|V_cp|²·A·sin α_cp at the CP, where V_cp = V + ω × r_cp is
-  the air velocity seen at the CP: this carries the aerodynamic damping (PHYSICS §3.5);
+  the air velocity seen at the CP: this carries the aerodynamic damping;
 * a pitch-damping moment −½ρ|V|A·Σ CNa_i (x_i − x̄_cp)²·ω⊥, the part of the Barrowman
   damping sum Σ CNa_i (x_i − x_cg)² that a single force at the CP leaves out (it equals
   the whole sum minus CNa·(x_cp − x_cg)², which the CP term already contains);
 * jet damping −C_jd·ω⊥ (INTAB1 column 11, Mandell 1973);
 * variable mass: Ṗ = F + ṁU, so burning propellant does not speed the rocket up by
-  itself [PHYSICS §1 Q fixed] (the thrust carries the exhaust's relative momentum). For
+  itself (the thrust carries the exhaust's relative momentum). For
   rotation, L̇ = τ − C_jd ω⊥ with C_jd = |ṁ|(x_nozzle − x_cg)²: the exhaust carries away the
   angular momentum of the mass it takes from the nozzle, so with ω = I⁻¹L the net effect
   is the textbook I ω̇ = τ − |ṁ|(l_ne² − l_cc²) ω (Mandell 1973); about the axis the
@@ -44,6 +44,7 @@ from numba import njit
 
 from rocketsim.aero.buildup.incidence import axial_drag_factor
 from rocketsim.aero.compressibility import drag_compressibility, normal_force_compressibility
+from rocketsim.aero.interface import DRAG_CONSTANT, DRAG_MACH_RE_TABLE, DRAG_MACH_TABLE, NF_MACH_ROWS
 from rocketsim.flight.tables import atmosphere_at, bilinear_at, interp_column, lerp_row, row_weights, segment, zero_and_alpha
 from rocketsim.flight.layout import (  # noqa: F401  (re-exported for the kernel's readers)
     P_AREF,
@@ -113,13 +114,14 @@ def drag_coefficients(p, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on, a
     """(Cd at α = 0, Cd at α) for the current flow, multipliers and compressibility applied.
 
     ``alpha`` is folded to [0, π/2] (a body flying tail first sees the same crossflow as
-    nose first). An override Cd (modes 1, 2) has no α dependence: both values are equal.
+    nose first). An override Cd (a constant or a Cd(Mach) table) has no α dependence: both
+    values are equal.
     """
     mode = int(p[P_DRAG_MODE])
-    if mode == 1:
+    if mode == DRAG_CONSTANT:
         cd = p[P_CD_CONST] * p[P_CD_MULT]
         return cd, cd
-    if mode == 2:
+    if mode == DRAG_MACH_TABLE:
         table = mach_cd_on if (burning and mach_cd_on.shape[0] > 1) else mach_cd
         cd = interp_column(table, mach, 1) * p[P_CD_MULT]
         return cd, cd
@@ -201,7 +203,7 @@ def evaluate6(t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, mac
     g = gravity(p[P_G0], p[P_R_EARTH], altitude)
 
     on_rail = p[P_ON_RAIL] > 0.5
-    # Angular velocity ω = R I_b⁻¹ Rᵀ L (PHYSICS §1); zero while the rail holds attitude.
+    # Angular velocity ω = R I_b⁻¹ Rᵀ L; zero while the rail holds attitude.
     ox = oy = oz = 0.0
     if not on_rail:
         lb0 = (r00 * y[10] + r10 * y[11] + r20 * y[12]) / ixx
@@ -220,7 +222,7 @@ def evaluate6(t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, mac
     alpha = math.acos(cos_alpha)
 
     # --- the CP: fixed (Barrowman) or moving with Mach (build-up rows: mach, CNa, Xcp, spread)
-    buildup_nf = p[P_NF_MODE] > 0.5
+    buildup_nf = int(p[P_NF_MODE]) == NF_MACH_ROWS
     i_mach, u_mach = row_weights(aero_rows, mach)  # one Mach search for every build-up table
     if buildup_nf:
         cna = lerp_row(aero_rows, i_mach, u_mach, 1)
@@ -239,7 +241,7 @@ def evaluate6(t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, mac
     alpha_cp = 0.0 if speed_cp < 1e-12 else math.acos(min(1.0, max(-1.0, v_axial / speed_cp)))
 
     power_on = burning and thrust > 0.0
-    if int(p[P_DRAG_MODE]) == 3:
+    if int(p[P_DRAG_MODE]) == DRAG_MACH_RE_TABLE:
         # Build-up: the axial coefficient C_D0(M, Re)·f(α) along the axis, against the
         # axial airspeed (f folds tail-first flight); large-α drag is the crossflow normal
         # force below, so nothing acts along the airspeed itself.
@@ -303,7 +305,7 @@ def evaluate6(t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, mac
         tx = ty = tz = 0.0
 
     dy[0], dy[1], dy[2] = ux, uy, uz
-    # q̇ = ½ (0, ω) ⊗ q (PHYSICS §1).
+    # q̇ = ½ (0, ω) ⊗ q.
     dy[3] = -0.5 * (ox * q1 + oy * q2 + oz * q3)
     dy[4] = 0.5 * (q0 * ox + oy * q3 - oz * q2)
     dy[5] = 0.5 * (q0 * oy + oz * q1 - ox * q3)

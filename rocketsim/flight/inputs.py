@@ -7,10 +7,11 @@ default is the nominal flight.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from rocketsim.aero.interface import DRAG_CONSTANT, NF_FIXED_CP, NF_MACH_ROWS
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.flight import layout as d
 from rocketsim.rocket.configuration import Configuration
@@ -67,7 +68,8 @@ class KernelInputs:
     mach_cd_on: np.ndarray
     atmos: np.ndarray
     #: Build-up aerodynamics (``aero.model = "buildup"``): rows (Mach, CNα, Xcp, spread),
-    #: the log10 Re axis and the (2, n_M, n_R) zero-α Cd cube (power off, power on).
+    #: the log10 Re axis and the (2, n_M, n_R) zero-α Cd cube (power off, power on)
+    #: (:class:`rocketsim.aero.interface.KernelAero`).
     aero_rows: np.ndarray = field(default_factory=lambda: np.zeros((2, 4)))
     aero_logre: np.ndarray = field(default_factory=lambda: np.zeros(2))
     aero_cd: np.ndarray = field(default_factory=lambda: np.zeros((2, 2, 2)))
@@ -93,14 +95,22 @@ def kernel_inputs(
     rail_origin: np.ndarray | None = None,
 ) -> KernelInputs:
     """Everything the 6-DOF kernel needs for ``config``; the rail starts at ``rail_origin``
-    (default the pad, the world origin)."""
+    (default the pad, the world origin).
+
+    The aerodynamic slots and arrays are the configuration's model's
+    (``config.aero_model.kernel``: its drag and normal-force modes, overrides applied);
+    the Monte Carlo draws act on them here: CNα (and the damping spread, and the build-up's
+    crossflow) × cna_mult, the arm from the lift-off CG to the CP × cp_arm_mult, then the
+    CP shifted by xcp_shift_m, the drag × cd_mult.
+    """
+    aero = config.aero_model.kernel
     p = np.zeros(d.N_PARAMS)
     p[d.P_AREF] = config.reference_area
     p[d.P_LREF] = config.length
-    p[d.P_CNA] = config.cna * perturbation.cna_mult
+    p[d.P_CNA] = aero.cna * perturbation.cna_mult
     cg0 = float(config.timetable.cg_m[0])
-    p[d.P_XCP] = cg0 + (config.xcp - cg0) * perturbation.cp_arm_mult + perturbation.xcp_shift_m
-    p[d.P_CNA_SPREAD] = config.cna_spread * perturbation.cna_mult
+    p[d.P_XCP] = cg0 + (aero.xcp - cg0) * perturbation.cp_arm_mult + perturbation.xcp_shift_m
+    p[d.P_CNA_SPREAD] = aero.cna_spread * perturbation.cna_mult
     p[d.P_THRUST_MULT] = perturbation.thrust_mult
     p[d.P_T_IGNITION] = config.ignition_time
     p[d.P_SITE_ALT] = site_altitude
@@ -109,53 +119,29 @@ def kernel_inputs(
     if rail_origin is not None:
         p[d.P_RAIL_ORIGIN : d.P_RAIL_ORIGIN + 3] = rail_origin
     p[d.P_ON_RAIL] = 1.0 if rail_length > 0 else 0.0
-    aero = config.aero
-    if aero.cd is not None:
-        p[d.P_DRAG_MODE] = 1.0
-        p[d.P_CD_CONST] = aero.cd
-    elif aero.cd_mach:
-        p[d.P_DRAG_MODE] = 2.0
+    p[d.P_DRAG_MODE] = float(aero.drag_mode)
+    p[d.P_CD_CONST] = aero.cd_const
     p[d.P_CD_MULT] = perturbation.cd_mult * aero.cd_scale
     p[d.P_G0] = G0
     p[d.P_R_EARTH] = R_EARTH
-    timetable, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on = config.kernel_tables
-    inputs = KernelInputs(p, timetable, drag_alpha, drag_logre, drag_cd, mach_cd, mach_cd_on,
-                          np.ascontiguousarray(atmosphere.as_matrix()))
-    if config.aero_tables is None:
-        return inputs
-    return _with_buildup(inputs, config, perturbation, cg0)
-
-
-def _with_buildup(inputs: KernelInputs, config: Configuration, perturbation: Perturbation, cg0: float) -> KernelInputs:
-    """The build-up aerodynamics' arrays and switches (``aero.model = "buildup"``).
-
-    Overrides keep winning: ``cd``/``cd_mach`` keep their drag modes (1, 2); ``cna`` and
-    ``xcp`` replace the Mach-dependent columns by their constant. The Monte Carlo draws act
-    as on the toolbox's model: CNα (and the damping spread) × cna_mult, the arm from the
-    lift-off CG to the CP × cp_arm_mult, then the CP shifted by xcp_shift_m.
-    """
-    rows, logre, cube, cross_cn, cross_x = config.buildup_kernel_tables
-    rows = rows.copy()
-    aero = config.aero
-    if aero.cna is not None:
-        rows[:, 1] = aero.cna
-    if aero.xcp is not None:
-        rows[:, 2] = aero.xcp
-    rows[:, 1] *= perturbation.cna_mult
-    rows[:, 3] *= perturbation.cna_mult
-    rows[:, 2] = cg0 + (rows[:, 2] - cg0) * perturbation.cp_arm_mult + perturbation.xcp_shift_m
-    p = inputs.params
-    p[d.P_NF_MODE] = 1.0
-    p[d.P_CROSS_CN] = cross_cn * perturbation.cna_mult
-    p[d.P_CROSS_X] = cross_x
-    if aero.cd is None and not aero.cd_mach:
-        p[d.P_DRAG_MODE] = 3.0
-    return replace(inputs, aero_rows=np.ascontiguousarray(rows), aero_logre=logre, aero_cd=cube)
+    p[d.P_NF_MODE] = float(aero.nf_mode)
+    rows = aero.aero_rows
+    if aero.nf_mode == NF_MACH_ROWS:
+        rows = rows.copy()
+        rows[:, 1] *= perturbation.cna_mult
+        rows[:, 3] *= perturbation.cna_mult
+        rows[:, 2] = cg0 + (rows[:, 2] - cg0) * perturbation.cp_arm_mult + perturbation.xcp_shift_m
+        p[d.P_CROSS_CN] = aero.cross_cn * perturbation.cna_mult
+        p[d.P_CROSS_X] = aero.cross_x
+    return KernelInputs(p, config.kernel_timetable, aero.drag_alpha, aero.drag_logre, aero.drag_cd, aero.mach_cd,
+                        aero.mach_cd_on, np.ascontiguousarray(atmosphere.as_matrix()), np.ascontiguousarray(rows),
+                        aero.aero_logre, aero.aero_cd)
 
 
 def vacuum_like(inputs: KernelInputs) -> KernelInputs:
     """Inputs with drag and normal force switched off (for analytic checks)."""
-    return inputs.with_params(DRAG_MODE=1.0, CD_CONST=0.0, CNA=0.0, CNA_SPREAD=0.0, NF_MODE=0.0, CROSS_CN=0.0)
+    return inputs.with_params(DRAG_MODE=float(DRAG_CONSTANT), CD_CONST=0.0, CNA=0.0, CNA_SPREAD=0.0,
+                              NF_MODE=float(NF_FIXED_CP), CROSS_CN=0.0)
 
 
 def burn_end_time(config: Configuration) -> float:

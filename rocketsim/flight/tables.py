@@ -134,14 +134,6 @@ def lerp_row(rows: np.ndarray, i: int, u: float, column: int) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def bilinear_plane(rows: np.ndarray, y_axis: np.ndarray, cube: np.ndarray, plane: int, x: float, y: float) -> float:
-    """``cube[plane]`` (an (n_x, n_y) grid over ``rows[:, 0]`` × ``y_axis``) at (x, y):
-    bilinear, clamped at the edges (the build-up Cd against Mach and log10 Re)."""
-    i, u = row_weights(rows, x)
-    return bilinear_at(cube, plane, i, u, y_axis, y)
-
-
-@njit(cache=True, error_model="numpy")
 def bilinear_at(cube: np.ndarray, plane: int, i: int, u: float, y_axis: np.ndarray, y: float) -> float:
     """``cube[plane]`` at the x weights (i, u) of :func:`row_weights` and at y (clamped)."""
     j, v = _bracket(y_axis, y)

@@ -5,17 +5,20 @@ Per configuration:
 * mass, CG, CP, CNα and static margin (lift-off and burnout; for a staged rocket in the
   states each configuration flies in, :mod:`rocketsim.rocket.flown_states`), motors, canopies;
 * ``cd0``: the zero-α Cd the flight uses at :data:`TYPICAL_SPEED_MPS` through sea-level
-  ISA air — an override (``aero.cd``, or ``aero.cd_mach`` at that Mach number) when the
-  mission gives one, else the mission's ``aero.model``; and ``cd_datcom``, the toolbox's
-  DATCOM table there times its compressibility factor (today's figure, for comparison);
+  ISA air — the configuration's model with the mission's overrides (``aero.cd``, or
+  ``aero.cd_mach`` at that Mach number, win; ``aero.cd_scale`` multiplies); and
+  ``cd_datcom``, the toolbox's DATCOM table there times its compressibility factor (the
+  toolbox's figure, for comparison);
 * ``cd_buildup``: the component build-up's breakdown at Mach :data:`BREAKDOWN_MACH`
   (friction, pressure, base, parasitic — which add up to the total — and the fins' share
   of them), coasting and with the motors burning, at the sea-level ISA Reynolds number of
   the configuration's length;
 * ``parts``: the mass and CG of every part (the mass models of rocketsim.body.mass).
 
-:func:`aero_curve` gives aero.csv's columns (DESIGN §3) and :func:`toolbox_tables` the
-toolbox's INTAB1–3 as the mission builds them.
+:func:`aero_curve` gives aero.csv's columns (docs/outputs.md) and :func:`toolbox_tables` the
+toolbox's INTAB1–3 as the mission builds them. The aerodynamic figures come through the
+configuration's model (:class:`rocketsim.aero.interface.AeroModel`); the model the
+mission did not choose is built only here, for comparison.
 """
 
 from __future__ import annotations
@@ -24,19 +27,22 @@ from typing import Any
 
 import numpy as np
 
-from rocketsim.aero.buildup import AeroTables, aero_tables, nozzles_from_mounts
-from rocketsim.aero.compressibility import compressibility_factor
+from rocketsim.aero.buildup.body_calc import nozzles_from_mounts
+from rocketsim.aero.buildup.tables import AeroTables, aero_tables
+from rocketsim.aero.buildup_model import BuildupModel
+from rocketsim.aero.datcom_model import DatcomModel, datcom_model
 from rocketsim.atmosphere.isa import dynamic_viscosity, isa, speed_of_sound
 from rocketsim.values.mission import Mission
 from rocketsim.rocket.configuration import Configuration, single_stage_configuration
 from rocketsim.rocket.flown_states import (SAME_TIME_S, FlightSpan, assumed_plan, burnout_time, flown_states,
                                            mission_spans, state_keys)
 from rocketsim.body.mass import part_inertia
+from rocketsim.values.motor import MotorMount
 
 TYPICAL_SPEED_MPS = 100.0
 BREAKDOWN_MACH = 0.3
 LOW_MARGIN_CAL = 1.0
-#: aero.csv's Mach range (DESIGN §3, issue #12: Mach 0.05 … 3).
+#: aero.csv's Mach range (docs/outputs.md: Mach 0.05 … 3).
 CURVE_MACH = (0.05, 3.0)
 AERO_COLUMNS = ("mach", "cd_power_off", "cd_power_on", "cd_friction", "cd_pressure", "cd_base", "cd_fins",
                 "cd_parasitic", "cna_per_rad", "xcp_m")
@@ -55,17 +61,19 @@ def sea_level_reynolds(mach: float | np.ndarray, length: float) -> float | np.nd
 
 
 def buildup_tables(config: Configuration) -> AeroTables:
-    """The configuration's build-up tables: its own (when the configuration carries them)
-    or built from its parts, finish and motors."""
-    own = getattr(config, "aero_tables", None)
-    if isinstance(own, AeroTables):
-        return own
-    finish = getattr(config, "finish", None)
-    mounts = getattr(config, "mounts", None)
-    if mounts is None:
-        mounts = (config.mount,) if config.mount is not None else ()
-    kwargs = {} if finish is None else {"finish_m": float(finish)}
-    return aero_tables(config.parts, nozzles=nozzles_from_mounts(mounts), **kwargs)
+    """The configuration's build-up tables: its own model's (``aero.model = "buildup"``)
+    or built from its parts, finish and motors (raises ValueError without a body)."""
+    own = config.aero_model.base
+    if isinstance(own, BuildupModel):
+        return own.tables
+    return aero_tables(config.parts, finish_m=float(config.finish), nozzles=nozzles_from_mounts(config.mounts))
+
+
+def datcom_figures(config: Configuration) -> DatcomModel:
+    """The configuration's Barrowman and DATCOM table: its own model's (``aero.model =
+    "datcom"``, or a configuration without a body) or built from its parts."""
+    own = config.aero_model.base
+    return own if isinstance(own, DatcomModel) else datcom_model(config.parts)
 
 
 def cd_breakdown(tables: AeroTables, mach: float = BREAKDOWN_MACH) -> dict[str, Any]:
@@ -108,18 +116,10 @@ def aero_curve(tables: AeroTables) -> dict[str, list[float]]:
     return out
 
 
-def _typical_cd(config: Configuration, tables: AeroTables, reynolds: float, mach: float) -> tuple[float, float]:
-    """(Cd the flight uses at the typical speed, DATCOM's Cd there) — see the module docstring."""
-    datcom = float(config.drag.at(0.0, reynolds)) * float(compressibility_factor(mach))
-    scale = float(getattr(config.aero, "cd_scale", 1.0))  # aero.cd_scale multiplies the drag the flight uses
-    if config.aero.cd is not None:
-        return scale * float(config.aero.cd), datcom
-    if config.aero.cd_mach:
-        table = np.array(config.aero.cd_mach, dtype=float)
-        return scale * float(np.interp(mach, table[:, 0], table[:, 1])), datcom
-    if getattr(config.aero, "model", "buildup") == "datcom":
-        return scale * datcom, datcom
-    return scale * tables.cd(mach, reynolds), datcom
+def _typical_cd(config: Configuration, reynolds: float, mach: float) -> tuple[float, float]:
+    """(Cd the flight uses at α = 0, ``mach`` and ``reynolds`` coasting, DATCOM's Cd there)."""
+    return (config.aero_model.cd(mach, 0.0, reynolds),
+            datcom_figures(config).cd(mach, 0.0, reynolds))
 
 
 def part_rows(config: Configuration) -> list[dict[str, Any]]:
@@ -131,12 +131,12 @@ def part_rows(config: Configuration) -> list[dict[str, Any]]:
     return rows
 
 
-def _motor_entry(mount: Any) -> dict[str, Any]:
+def _motor_entry(mount: MotorMount) -> dict[str, Any]:
     motor = mount.motor
     return {
         "code": motor.code,
         "manufacturer": motor.manufacturer,
-        "count": int(getattr(mount, "count", 1)),
+        "count": int(mount.count),
         "total_impulse_ns": round(motor.total_impulse_ns, 1),
         "burn_time_s": round(motor.burn_time_s, 3),
         "average_thrust_n": round(motor.average_thrust_n, 1),
@@ -156,11 +156,11 @@ def configuration_report(config: Configuration, span: FlightSpan | None = None) 
     reynolds = rho * TYPICAL_SPEED_MPS * config.length / mu
     mach = TYPICAL_SPEED_MPS / a
     tables = buildup_tables(config)
-    cd0, cd_datcom = _typical_cd(config, tables, reynolds, mach)
+    cd0, cd_datcom = _typical_cd(config, reynolds, mach)
     tt = config.timetable
     report: dict[str, Any] = {
         "name": config.name,
-        "aero_model": getattr(config.aero, "model", "buildup"),
+        "aero_model": config.aero_model.overrides.model,
         "length_m": round(config.length, 4),
         "reference_diameter_m": round(config.reference_diameter, 4),
         "reference_area_m2": round(config.reference_area, 6),
@@ -183,11 +183,8 @@ def configuration_report(config: Configuration, span: FlightSpan | None = None) 
         ],
         "parts": part_rows(config),
     }
-    mounts = getattr(config, "mounts", None)
-    if mounts is None:
-        mounts = (config.mount,) if config.mount is not None else ()
-    if mounts:
-        report["motors"] = [_motor_entry(m) for m in mounts]
+    if config.mounts:
+        report["motors"] = [_motor_entry(m) for m in config.mounts]
         report["motor"] = report["motors"][0]
     if span is not None:
         _apply_span(report, config, span)
@@ -245,7 +242,7 @@ def toolbox_tables(config: Configuration) -> dict[str, dict[str, Any]]:
              "jet_damping": "jet_damping_kgm2ps"}
     intab1 = {"columns": [units.get(c, c) for c in MANUAL_COLUMNS],
               "rows": np.column_stack([getattr(tt, c) for c in MANUAL_COLUMNS]).tolist()}
-    drag = config.drag
+    drag = datcom_figures(config).drag
     intab2 = {"columns": ["alpha_rad"] + [f"Re_{r:.6g}" for r in drag.reynolds],
               "rows": np.column_stack([drag.alpha_rad, drag.cd]).tolist()}
     intab3 = {"columns": ["cna_per_rad", "xcp_m"], "rows": [[float(config.cna), float(config.xcp)]]}
@@ -267,8 +264,3 @@ def configuration_spans(mission: Mission) -> list[FlightSpan | None]:
     """When each of :func:`mission_configurations` flies (None for a single stage)."""
     return mission_spans(mission) if mission.is_staged else [None]
 
-
-def mission_report(mission: Mission) -> dict[str, Any]:
-    """``rocketsim info`` data: one report per configuration that flies."""
-    pairs = zip(mission_configurations(mission), configuration_spans(mission))
-    return {"mission": mission.name, "configurations": [configuration_report(c, span) for c, span in pairs]}

@@ -77,7 +77,7 @@ aero = { cd = 0.5 MODEL }
 
 
 def _upwind_at_apogee(model: str, monkeypatch, drop_body_lift: bool = False) -> float:
-    import rocketsim.aero.buildup as buildup
+    import rocketsim.aero.buildup_model as buildup
     from rocketsim.atmosphere.isa import isa_table
     from rocketsim.atmosphere.table import with_constant_wind
     from rocketsim.flight.events import EventKind

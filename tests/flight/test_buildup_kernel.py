@@ -1,4 +1,4 @@
-"""The flight kernel reads the build-up tables as their owner defines them (issue 12).
+"""The flight kernel reads the build-up tables as their owner defines them.
 
 The compiled derivative is evaluated at hand-made states of CLV2 and compared with
 ``AeroTables`` (rocketsim.aero.buildup, plain numpy): the axial drag coefficient at α = 0
@@ -61,9 +61,9 @@ def test_axial_drag_is_the_table_cd0(clv2, t: float, altitude: float, speed: flo
     reynolds = rho * speed * config.length / sutherland_viscosity(temperature)
     burning = t < config.timetable.time_s[-1]
     assert diag[d.D_MACH] == pytest.approx(mach, rel=1e-12)
-    assert diag[d.D_CD] == pytest.approx(config.aero_tables.cd(mach, reynolds, power_on=burning), rel=1e-9)
+    assert diag[d.D_CD] == pytest.approx(config.aero_model.base.tables.cd(mach, reynolds, power_on=burning), rel=1e-9)
     cg = float(np.interp(t, config.timetable.time_s, config.timetable.cg_m))
-    assert diag[d.D_LEVER] == pytest.approx(config.aero_tables.normal_force(mach)[1] - cg, rel=1e-9)
+    assert diag[d.D_LEVER] == pytest.approx(config.aero_model.base.tables.normal_force(mach)[1] - cg, rel=1e-9)
 
 
 def test_normal_force_at_incidence(clv2) -> None:
@@ -71,13 +71,13 @@ def test_normal_force_at_incidence(clv2) -> None:
     t, speed, alpha = 10.0, 200.0, math.radians(4.0)
     diag = _evaluate(inputs, t, _state(config, t, 1000.0, speed, alpha))
     mach = diag[d.D_MACH]
-    cna, _ = config.aero_tables.normal_force(mach)
+    cna, _ = config.aero_model.base.tables.normal_force(mach)
     q_area = 0.5 * diag[d.D_RHO] * speed**2 * config.reference_area
-    normal = (cna * math.sin(alpha) + config.aero_tables.crossflow_cn * math.sin(alpha) ** 2) * q_area
+    normal = (cna * math.sin(alpha) + config.aero_model.base.tables.crossflow_cn * math.sin(alpha) ** 2) * q_area
     from rocketsim.aero.buildup.incidence import axial_drag_factor
     from rocketsim.flight.inputs import G0, R_EARTH
 
-    axial = config.aero_tables.cd(mach, diag[d.D_RE]) * axial_drag_factor(alpha, mach) * q_area
+    axial = config.aero_model.base.tables.cd(mach, diag[d.D_RE]) * axial_drag_factor(alpha, mach) * q_area
     weight = diag[d.D_MASS] * G0 * (R_EARTH / (R_EARTH + 1000.0)) ** 2
     # Body axes = world axes here: the normal force acts along −x (against the crossflow),
     # the axial drag and the weight along −z (t = 10 s: the motor has burnt out).
@@ -93,7 +93,7 @@ def test_datcom_missions_keep_the_toolbox_kernel_path(clv2) -> None:
 
     prepared = prepare(parse_mission(text, "datcom.toml", REPO / "missions"))
     config = prepared.configurations["main"]
-    assert config.aero_tables is None
+    assert config.aero_model.base.fixed_cp  # Barrowman, no build-up tables
     inputs = kernel_inputs(config, prepared.atmosphere, 0.0, 0.0, np.array([0.0, 0.0, 1.0]))
     assert inputs.params[d.P_NF_MODE] == 0.0 and inputs.params[d.P_DRAG_MODE] == 0.0
-    assert inputs.params[d.P_XCP] == pytest.approx(config.barrowman.xcp)
+    assert inputs.params[d.P_XCP] == pytest.approx(config.aero_model.base.barrowman.xcp)

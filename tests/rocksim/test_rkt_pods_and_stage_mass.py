@@ -74,7 +74,7 @@ def test_twin_pods_become_one_set_of_two_on_their_own_axis(tmp_path) -> None:
     from rocketsim.aero.buildup import aero_tables
 
     config = prepare(mission).configurations["main"]
-    assert config.aero_tables.cd(0.3, 5e6) > aero_tables(stage.parts).cd(0.3, 5e6) * 1.05
+    assert config.aero_model.base.tables.cd(0.3, 5e6) > aero_tables(stage.parts).cd(0.3, 5e6) * 1.05
 
 
 def test_a_lone_pod_stays_point_masses_at_its_parts_cgs(tmp_path) -> None:

@@ -29,7 +29,7 @@ from rocketsim.cli.main import app
 from rocketsim.mission.loader import load_mission, parse_mission
 from rocketsim.output.result_rows import rocket_table
 from rocketsim.rocket.flown_states import assumed_plan
-from rocketsim.rocket.description import mission_report
+from rocketsim.rocket.description import configuration_report, configuration_spans, mission_configurations
 
 REPO = Path(__file__).resolve().parents[2]
 CAMDART = REPO / "missions" / "camdart.toml"
@@ -44,6 +44,12 @@ def _info(mission: Path, *extra: str):
     result = CliRunner().invoke(app, ["info", str(mission), *extra], env=ENV)
     assert result.exit_code == 0, result.output
     return result.output
+
+
+def _reports(mission) -> list[dict]:
+    """``rocketsim info``'s report of each configuration of a loaded mission (the library)."""
+    return [configuration_report(c, span) for c, span in zip(mission_configurations(mission),
+                                                             configuration_spans(mission))]
 
 
 def _configs(mission: Path) -> dict[str, dict]:
@@ -133,7 +139,7 @@ def test_no_liftoff_label_for_a_separated_configuration(mission: Path) -> None:
     tables = text.split("static margin (cal)")
     assert "on the rail" in tables[0] and "lift-off" not in text
     assert text.count("at separation (") == len(_configs(mission)) - 1
-    rows = rocket_table(mission_report(load_mission(mission))["configurations"])
+    rows = rocket_table(_reports(load_mission(mission)))
     labels = " ".join([r.label for r in rows.rows] + [c.text for r in rows.rows for c in r.cells])
     assert "lift-off" not in labels and "at separation" in labels
 
@@ -166,7 +172,7 @@ SIDE = (REPO / "tests" / "staging" / "data" / "side_boosters.toml.in").read_text
 def test_side_boosters_separate_spent_and_the_core_flies_on_burning() -> None:
     mission = parse_mission(SIDE.replace("SEPARATION", '{ event = "burnout", delay = 0.1 }'), "side.toml",
                             REPO / "missions")
-    cfgs = {c["name"]: c for c in mission_report(mission)["configurations"]}
+    cfgs = {c["name"]: c for c in _reports(mission)}
     boosters, core = cfgs["boosters"], cfgs["core"]
     # K660 burns 3.69 s; the set separates 0.1 s later with its two burnt-out motors
     assert boosters["separation_time_s"] == pytest.approx(3.79) and boosters["motor_spent_at_separation"]
@@ -181,7 +187,7 @@ def test_an_altitude_separation_is_assumed_at_burnout_and_said() -> None:
                             "side.toml", REPO / "missions")
     plan, notes = assumed_plan(mission)
     assert plan[1] == pytest.approx(3.69 + 0.2) and "altitude" in notes[1] and "assumed" in notes[1]
-    cfgs = {c["name"]: c for c in mission_report(mission)["configurations"]}
+    cfgs = {c["name"]: c for c in _reports(mission)}
     assert cfgs["boosters"]["separation_time_s"] == pytest.approx(3.89)
     assert "assumed" in cfgs["boosters"]["assumption"] and "assumed" in cfgs["core"]["assumption"]
 

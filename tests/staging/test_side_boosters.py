@@ -94,7 +94,7 @@ def test_pods_that_never_separate_fly_with_the_stage() -> None:
     assert config.timetable.thrust_n.max() == pytest.approx(3 * mission.stages[0].motors[0].motor.peak_thrust_n, rel=1e-9)
     # and their drag too: more than the core's alone
     bare = aero_tables(mission.stages[0].parts)
-    assert config.aero_tables.cd(0.3, 5e6) > bare.cd(0.3, 5e6) * 1.1
+    assert config.aero_model.base.tables.cd(0.3, 5e6) > bare.cd(0.3, 5e6) * 1.1
 
 
 def test_a_parts_cd_override_replaces_only_its_own_drag() -> None:

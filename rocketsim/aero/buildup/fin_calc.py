@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rocketsim.aero.buildup import fin_aero
+import rocketsim.aero.buildup.fin_aero as fin_aero
 from rocketsim.aero.buildup.calc import ComponentAero, Grid, Reference
 from rocketsim.aero.buildup.fin_geometry import Planform, fin_outline, planform
 from rocketsim.aero.buildup.friction import fin_form_factor, plate_cf

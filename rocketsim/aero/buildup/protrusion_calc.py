@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from rocketsim.aero.buildup import fin_aero
+import rocketsim.aero.buildup.fin_aero as fin_aero
 from rocketsim.aero.buildup.calc import ComponentAero, Grid, Reference, no_normal_force
 from rocketsim.aero.buildup.fin_calc import fin_friction_cf
 from rocketsim.aero.buildup.flow import base_cd, stagnation_cd

@@ -1,4 +1,4 @@
-"""The sum: one configuration's aerodynamic tables from its parts (STYLE §13).
+"""The sum: one configuration's aerodynamic tables from its parts.
 
 :func:`aero_tables` builds each component's :class:`~rocketsim.aero.buildup.calc.ComponentAero`
 with the calculator its part type names in :data:`PART_CALCULATORS` (body sections, the
@@ -20,7 +20,11 @@ from typing import Callable
 
 import numpy as np
 
-from rocketsim.aero.buildup import body_calc, defaults, fin_aero, fin_calc, protrusion_calc
+import rocketsim.aero.buildup.body_calc as body_calc
+import rocketsim.aero.buildup.defaults as defaults
+import rocketsim.aero.buildup.fin_aero as fin_aero
+import rocketsim.aero.buildup.fin_calc as fin_calc
+import rocketsim.aero.buildup.protrusion_calc as protrusion_calc
 from rocketsim.aero.buildup.body_calc import Nozzle
 from rocketsim.aero.buildup.calc import ComponentAero, Grid, Reference
 from rocketsim.aero.buildup.shapes import Section, body_sections
@@ -138,9 +142,9 @@ def _tube_fins(part: object, ctx: _Context) -> ComponentAero:
     return protrusion_calc.tube_fins_aero(part, radius, _roughness(part, ctx), ctx.grid, ctx.ref)
 
 
-#: Part ``type`` → calculator, for parts that are not body sections (a literal registry,
-#: STYLE §8). Body parts (nose, tube, cylinder, transition) become sections; masses,
-#: parachutes and streamers carry no ascent aerodynamics.
+#: Part ``type`` → calculator, for parts that are not body sections (a literal registry:
+#: adding a part kind is one entry here). Body parts (nose, tube, cylinder, transition)
+#: become sections; masses, parachutes and streamers carry no ascent aerodynamics.
 PART_CALCULATORS: dict[str, Callable[[object, _Context], ComponentAero]] = {
     "finset": _finset,
     "launch_lug": _lug,
