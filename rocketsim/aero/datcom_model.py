@@ -60,7 +60,9 @@ class DatcomModel:
 
     def cd(self, mach: float, alpha: float, reynolds: float, power_on: bool = False) -> float:
         """The table's Cd at (α rad, Re) times the drag compressibility factor at ``mach``
-        (the DATCOM build-up has no power-on base drag)."""
+        (the DATCOM build-up has no power-on base drag); 0 without a body."""
+        if self.drag is NO_DRAG:  # a one-point table the kernel reads as Cd 0 (DragTable.at cannot)
+            return 0.0
         return float(self.drag.at(alpha, reynolds)) * float(compressibility_factor(mach))
 
     @functools.cached_property
