@@ -27,6 +27,7 @@ import rocketsim.aero.buildup.fin_aero as fin_aero
 from rocketsim.aero.buildup.calc import ComponentAero, Grid, Reference
 from rocketsim.aero.buildup.fin_geometry import Planform, fin_outline, planform
 from rocketsim.aero.buildup.friction import fin_form_factor, plate_cf
+from rocketsim.values.parts import FinSet
 
 _JUNCTION_A, _JUNCTION_B = 0.75, 0.0003
 
@@ -46,7 +47,7 @@ def fin_friction_cf(grid: Grid, roughness: float, ref: Reference) -> np.ndarray:
     return plate_cf(grid.re_per_m * ref.length, roughness, ref.length, grid.m2)
 
 
-def finset_aero(fin: object, body_radius: float, roughness: float, profile: str,
+def finset_aero(fin: FinSet, body_radius: float, roughness: float, profile: str,
                 grid: Grid, ref: Reference, parallel_fins: int | None = None) -> ComponentAero:
     """One fin set's :class:`ComponentAero` (``body_radius`` m at the root, ``roughness`` m;
     ``parallel_fins``: N_tot, the fins of every set overlapping this one, for the fin–fin
@@ -65,7 +66,7 @@ def finset_aero(fin: object, body_radius: float, roughness: float, profile: str,
     xcp = float(fin.position) + pf.mac_x + fin_aero.cp_fraction(grid.mach, pf.aspect_ratio) * pf.mac
     return ComponentAero(
         kind="finset",
-        name=str(getattr(fin, "name", "")),
+        name=fin.name,
         friction=friction,
         pressure=pressure,
         base=grid.zeros(),

@@ -37,6 +37,7 @@ from rocketsim.aero.buildup.calc import ComponentAero, Grid, Reference, no_norma
 from rocketsim.aero.buildup.fin_calc import fin_friction_cf
 from rocketsim.aero.buildup.flow import base_cd, stagnation_cd
 from rocketsim.aero.buildup.friction import plate_cf
+from rocketsim.values.parts import LaunchLug, RailButton, TubeFins
 
 
 def lug_cd_area(length: float, outer_d: float, inner_d: float) -> tuple[float, float]:
@@ -47,9 +48,9 @@ def lug_cd_area(length: float, outer_d: float, inner_d: float) -> tuple[float, f
     return mult, area
 
 
-def launch_lug_aero(lug: object, roughness: float, grid: Grid, ref: Reference) -> ComponentAero:
+def launch_lug_aero(lug: LaunchLug, roughness: float, grid: Grid, ref: Reference) -> ComponentAero:
     """A launch lug (``count`` of them)."""
-    count = int(getattr(lug, "count", 1))
+    count = int(lug.count)
     length, d_o, d_i = float(lug.length), float(lug.outer_diameter), float(lug.inner_diameter)
     mult, area = lug_cd_area(length, d_o, d_i)
     parasitic = grid.full(count * mult * stagnation_cd(grid.mach) * area / ref.area)
@@ -57,17 +58,17 @@ def launch_lug_aero(lug: object, roughness: float, grid: Grid, ref: Reference) -
     friction = grid.full(count * cf * math.pi * d_o * length / ref.area)
     cna, xcp = no_normal_force(grid, float(lug.position) + 0.5 * length)
     zero = grid.zeros()
-    return ComponentAero("launch_lug", str(getattr(lug, "name", "")), friction, zero, zero, parasitic, cna, xcp)
+    return ComponentAero("launch_lug", lug.name, friction, zero, zero, parasitic, cna, xcp)
 
 
-def rail_button_aero(button: object, grid: Grid, ref: Reference) -> ComponentAero:
+def rail_button_aero(button: RailButton, grid: Grid, ref: Reference) -> ComponentAero:
     """``count`` rail buttons of ``diameter`` × ``height``."""
     count = int(button.count)
     area = float(button.diameter) * float(button.height)
     parasitic = grid.full(count * stagnation_cd(grid.mach) * area / ref.area)
     cna, xcp = no_normal_force(grid, float(button.position))
     zero = grid.zeros()
-    return ComponentAero("rail_button", str(getattr(button, "name", "")), zero, zero, zero, parasitic, cna, xcp)
+    return ComponentAero("rail_button", button.name, zero, zero, zero, parasitic, cna, xcp)
 
 
 def interstice(body_r: float, tube_r: float) -> tuple[float, float, float]:
@@ -88,7 +89,7 @@ def pipe_friction_factor(re_d: np.ndarray, roughness: float, bore: float) -> np.
     return np.maximum(64.0 / re, swamee)
 
 
-def tube_fins_aero(tubes: object, body_radius: float, roughness: float, grid: Grid,
+def tube_fins_aero(tubes: TubeFins, body_radius: float, roughness: float, grid: Grid,
                    ref: Reference) -> ComponentAero:
     """``count`` tube fins of ``length`` (chord), ``outer_diameter``, ``inner_diameter``."""
     n, c = int(tubes.count), float(tubes.length)
@@ -109,4 +110,4 @@ def tube_fins_aero(tubes: object, body_radius: float, roughness: float, grid: Gr
     cna = np.full(grid.mach.size, n * cna_one)
     xcp = float(tubes.position) + fin_aero.cp_fraction(grid.mach, aspect) * c
     zero = grid.zeros()
-    return ComponentAero("tube_fins", str(getattr(tubes, "name", "")), friction, zero, zero, parasitic, cna, xcp)
+    return ComponentAero("tube_fins", tubes.name, friction, zero, zero, parasitic, cna, xcp)
