@@ -1,4 +1,4 @@
-"""Barrowman normal-force slope and centre of pressure (manual §6; PHYSICS.md §2 INTAB3).
+"""Barrowman normal-force slope and centre of pressure (manual §6; its INTAB3, manual §1.1.4).
 
 Method: Barrowman & Barrowman, "The theoretical prediction of the center of pressure",
 NARAM-8 report (1966), and J. Barrowman's thesis (1967). Subsonic, small α, the body tube
@@ -110,7 +110,7 @@ def fin_cna_xcp(
 ) -> tuple[float, float]:
     """Trapezoidal fin set CNa (1/rad) and CP (m aft of the root leading edge).
 
-    Barrowman 1966 fin equations (PHYSICS.md §2 INTAB3):
+    Barrowman 1966 fin equations:
 
     * mid-chord line length l_m = √((m + c_t/2 − c_r/2)² + s²);
     * CNa_F = 4n (s/d_ref)² / (1 + √(1 + (2 l_m/(c_r + c_t))²));

@@ -19,7 +19,7 @@ are compiled with ``numba.njit`` so the flight kernel can call them (plain float
   slowly) plus a wave-drag part decaying like Ackeret's linearised supersonic theory; K is
   set so that the factor is 1.85 at M = 1.2. It tends to 1 as M → ∞.
 
-  CRS instead holds 1/√(1 − 0.8²) = 1.667 at all M ≥ 0.8 (PHYSICS.md §3.4 [Q]).
+  CRS instead holds 1/√(1 − 0.8²) = 1.667 at all M ≥ 0.8 (no transonic rise, a fault).
 
 **Normal force** (:func:`normal_force_compressibility`), multiplying Barrowman's CNa:
 

@@ -1,4 +1,4 @@
-"""DATCOM drag build-up Cd(α, Re) for a simple rocket (manual §9; PHYSICS.md §2 INTAB2).
+"""DATCOM drag build-up Cd(α, Re) for a simple rocket (manual §9; its INTAB2, manual Table 7).
 
 Method of Mandell, Caporaso & Bengen, *Topics in Advanced Model Rocketry* (1973), after the
 USAF DATCOM. Incompressible; multiply by :func:`rocketsim.aero.compressibility.drag_compressibility`.
@@ -18,7 +18,7 @@ Decisions (where this differs from CRS):
   are used as published; above, α is replaced by α_D·sin α / sin α_D, which is continuous at
   α_D and grows like the crossflow drag up to α = π/2 (Cd of several at 90°, the order of
   1.2·(side area)/(reference area)). The default grid runs to π/2; the table holds its last
-  row beyond. CRS jumps to Cd = 1.0 above 0.18 rad (PHYSICS.md §3.3 [Q]).
+  row beyond. CRS jumps to Cd = 1.0 above 0.18 rad (a discontinuity, a fault).
 * The fineness ratio S = L_B/d in the η and δ curve fits is held at ≤ 30, the range of
   ordinary rockets; the cubic fit for δ grows without bound beyond.
 * Fin drag terms are referred to the reference diameter d; the body diameter at the fins
@@ -36,7 +36,7 @@ from rocketsim.aero.barrowman import fin_body_diameter
 from rocketsim.body import geometry
 from rocketsim.values.parts import Part
 
-CRITICAL_RE = 5.0e5  # laminar → turbulent transition on a flat plate (PHYSICS.md §2)
+CRITICAL_RE = 5.0e5  # laminar → turbulent transition on a flat plate (Mandell 1973)
 MIN_COMPONENT_RE = 1.0e4
 DATCOM_ALPHA_MAX = 0.18  # rad, the CRS / Mandell range
 MAX_FINENESS = 30.0
@@ -148,7 +148,7 @@ def _fin_areas(fin: FinDragGeometry) -> tuple[float, float]:
 
 
 def zero_alpha_drag(geom: DragGeometry, reynolds: float, critical_re: float = CRITICAL_RE) -> float:
-    """C_D0: body friction + base + fins + fin-body interference (PHYSICS.md §2 INTAB2)."""
+    """C_D0: body friction + base + fins + fin-body interference (Mandell 1973)."""
     b = geom.body
     d, lt = b.diameter, b.total_length
     l_cyl = b.body_length - b.nose_length - b.boattail_length  # cylindrical length
@@ -180,7 +180,7 @@ def _alpha_effective(alpha: float) -> float:
 
 
 def alpha_drag(geom: DragGeometry, alpha: float) -> float:
-    """The α-dependent part C_D(α) − C_D0 (Mandell 1973; PHYSICS.md §2 INTAB2 α rows)."""
+    """The α-dependent part C_D(α) − C_D0 (Mandell 1973; the α rows of INTAB2)."""
     b = geom.body
     d = b.diameter
     a = _alpha_effective(alpha)

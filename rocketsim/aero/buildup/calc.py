@@ -1,4 +1,4 @@
-"""What every component calculator answers, and the grid it answers on (STYLE §13).
+"""What every component calculator answers, and the grid it answers on.
 
 A calculator turns one component (a nose, a fin set, a launch lug, the aft base, …) into a
 :class:`ComponentAero`: its drag split into the four groups the tables keep — friction,

@@ -1,7 +1,7 @@
 """Defaults of the build-up and the axes of its tables.
 
 **Finish** (surface roughness height, m): OpenRocket's classes (Niskanen 2009 table 3.2
-after Hoerner 1965 p. 5-3, as DESIGN §2.1 names them): polished 2 µm, smooth 20 µm,
+after Hoerner 1965 p. 5-3, as docs/mission.md names them): polished 2 µm, smooth 20 µm,
 regular 60 µm, unfinished 150 µm, rough 500 µm. The default is "regular" (60 µm,
 OpenRocket's "regular paint"): a painted high-power airframe (spray can over filled
 cardboard, phenolic or glass-fibre tube) is neither polished nor raw; Hoerner's table puts

@@ -1,7 +1,7 @@
 """Planform of one fin from its outline: area, MAC, sweep angles (SI units).
 
 Frame: x aft from the root leading edge, y outward from the root (the root chord on
-y = 0), as the ``points`` of a free-form fin (DESIGN §2.1).
+y = 0), as the ``points`` of a free-form fin (docs/mission.md).
 
 The outline is the body geometry's polygon (a trapezoid, a half ellipse, or the given
 ``points``). The planform is cut into :data:`STRIPS` streamwise strips; each strip's
