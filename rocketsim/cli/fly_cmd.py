@@ -1,7 +1,8 @@
 """``rocketsim fly [MISSION] [-o DIR] [--ballistic-failure] [--strict] [--force] [--json] [--quiet]``.
 
-Writes into ``out/<stem>/`` (or ``-o DIR``), claimed before flying (DESIGN §1 folder rules:
-:mod:`rocketsim.output.folders`).
+Writes into ``out/<stem>/`` (or ``-o DIR``), claimed before flying (the folder rules of
+docs/outputs.md, :mod:`rocketsim.output.folders`), the files of
+:func:`rocketsim.output.fly_folder.write_fly_outputs`.
 """
 
 from __future__ import annotations
@@ -68,14 +69,10 @@ def fly(
     # its own to import; the mission loader (pydantic), which it never needs, after.
     from rocketsim.flight.fly import fly as fly_mission
     from rocketsim.flight.fly import prepare
-    from rocketsim.flight.summary import flight_summary
-    from rocketsim.output.flight_files import write_flight_outputs
+    from rocketsim.output.fly_folder import write_fly_outputs
+    from rocketsim.output.plot_worker import PlotWorker
     from rocketsim.output.result_rows import site_altitude_known
-    from rocketsim.output.report import render_report, write_report
-    from rocketsim.output.run_files import run_files
     from rocketsim.output.units import check_units
-
-    from rocketsim.cli.plot_worker import PlotWorker
 
     say = Printer(as_json=as_json, quiet=quiet)
     folder_path = output_dir(mission, out, "fly")
@@ -89,30 +86,20 @@ def fly(
         loaded = load_mission(mission)
         for line in input_notes(loaded):
             say.note(line)
+        title = f"{loaded.name}{' — ballistic failure' if ballistic_failure else ''}"
+
+        def show(summary: dict[str, Any]) -> None:
+            """The results on the terminal as soon as the flight is done; the files follow."""
+            for line in warning_lines(summary.get("warnings", ())):
+                say.warn(line)
+            say.table(results_table(summary, title, units, site_altitude_known(loaded.launch.site)))
+            _flush()
+
         with claim_output(mission, out, "fly", force) as folder:
             prepared = prepare(loaded)  # reads the motor and atmosphere files: bad input stops here
             note_first_compile(not say.chatty)
             result = fly_mission(prepared, ballistic_failure=ballistic_failure)
-            summary = flight_summary(result)
-            # The results on the terminal as soon as the flight is done; the files follow.
-            for line in warning_lines(summary.get("warnings", ())):
-                say.warn(line)
-            say.table(results_table(summary, f"{loaded.name}{' — ballistic failure' if ballistic_failure else ''}",
-                                    units, site_altitude_known(loaded.launch.site)))
-            _flush()
-            # trajectory.png and flight.png: handed to the plot helper now, drawn while this
-            # process writes the CSV files and renders report.html, which then embeds them.
-            extra = run_files("fly", result, summary, loaded, folder.path, units=units)
-            plots.submit_trajectory(result, folder.path / "trajectory.png", None, also=extra.figures)
-            page = render_report(extra.context, placeholders=True)
-            written = write_flight_outputs(result, folder.path, plot_writer=plots.write)
-            # imported after flying: it reads the Monte Carlo's KML helpers, whose package
-            # must not be imported (and bind the flight functions) before a flight is due
-            from rocketsim.output.flight_kml import write_flight_kml
-
-            kml = write_flight_kml(result, folder.path / "flight.kml", loaded.name)  # the site has a position
-            written += [kml] if kml is not None else []
-            written += [*extra.paths[:-1], write_report(extra.report_path, extra.context, page)]
+            summary, written = write_fly_outputs(result, loaded, folder.path, units=units, plots=plots, on_summary=show)
             folder.record(written, details={"abort": result.abort or None})
     say.json(summary)
     say.line(f"outputs in {folder_path}/")

@@ -1,4 +1,4 @@
-"""``rocketsim monte``: Monte Carlo dispersion (manual §3.3–3.5; issue 5).
+"""``rocketsim monte``: Monte Carlo dispersion (manual §3.3–3.5; docs/monte-carlo.md).
 
 Writes ``runs.csv`` as runs finish, then ``summary.json``, ``trajectory.png``,
 ``landing.png``, ``apogee.png`` and ``landing.kml`` (site with latitude/longitude).
@@ -7,17 +7,19 @@ Ctrl-C stops the runs, keeps every finished row and exits 130; ``--resume`` cont
 recorded in ``.runs.json`` beside runs.csv).
 
 ``--scheduler tcp://HOST:8786`` (or ``local[:N]``) flies the runs on a Dask cluster
-(issue 9; :mod:`rocketsim.monte.cluster`, imported only then): the same runs.csv and
+(:mod:`rocketsim.monte.cluster`, imported only then): the same runs.csv and
 figures as a local run, with the rows kept on disk rather than in memory. A lost cluster
 exits 130 like an interruption, every finished run kept. ``--radius R`` or
 ``--boundary FILE`` adds the fraction of landings outside the safe area, with its 95 %
 Wilson interval.
+
+The decisions around the runs (seed, safe area, refusals, the interrupted-run record, exit
+3) are :mod:`rocketsim.monte.study`'s; the files :func:`rocketsim.monte.folder.
+write_monte_folder`'s. This module parses, shows progress and results, and maps exits.
 """
 
 from __future__ import annotations
 
-import re
-import secrets
 import time
 from pathlib import Path
 
@@ -32,24 +34,6 @@ from rocketsim.cli.common import (
     force_option, guarded, is_terminal, json_option, note_first_compile, out_option, output_dir, quiet_option,
     strict_exit, strict_option, warning_lines,
 )
-from rocketsim.errors import InputError
-
-
-def _seed(seed: int | None, mission, runs_csv: Path, resume: bool, n: int) -> int:
-    """--seed, else [monte] seed, else (on --resume) the file's, else fresh entropy."""
-    if seed is not None:
-        return seed
-    if mission.monte and mission.monte.get("seed") is not None:
-        return int(mission.monte["seed"])
-    if resume:
-        from rocketsim.flight.fly import prepare
-        from rocketsim.monte.runner import run_columns
-        from rocketsim.monte.runsfile import file_seed
-
-        found = file_seed(runs_csv, run_columns(prepare(mission)), n)
-        if found is not None:
-            return found
-    return secrets.randbits(63)
 
 
 class _Reporter:
@@ -80,26 +64,6 @@ class _Reporter:
     def stop(self) -> None:
         if self.bar is not None:
             self.bar.stop()
-
-
-def _safe_area(boundary: Path | None, radius: float | None):
-    from rocketsim.errors import InputError
-    from rocketsim.formats.textdecode import read_text
-    from rocketsim.monte.accumulate import SafeArea
-
-    if boundary is not None and radius is not None:
-        raise InputError.single("--boundary/--radius", "", "give one safe area, not both")
-    if boundary is not None:
-        # SafeArea reads UTF-8 only: any other encoding (or a binary file) is one clean line
-        # naming the file here, rather than a UnicodeDecodeError (exit 1) inside it.
-        text = read_text(boundary, str(boundary), "boundary file")
-        if text != boundary.read_bytes().decode("utf-8", errors="replace"):
-            raise InputError.single(str(boundary), "", "is not plain UTF-8 (it has a byte-order mark); "
-                                    "save the boundary file as UTF-8 without one")
-        return SafeArea.from_csv(boundary)
-    if radius is not None:
-        return SafeArea.circle(radius)
-    return None
 
 
 #: Largest -n and --jobs accepted: beyond them a typo, not a study (10⁸ rows of runs.csv
@@ -138,19 +102,18 @@ def monte(
     nominal flight and report.html."""
     from rocketsim.flight.fly import prepare
     from rocketsim.mission.loader import load_mission
-    from rocketsim.monte.report import write_monte_outputs
-    from rocketsim.monte.runner import run_monte_carlo
+    from rocketsim.monte.folder import MONTE_FIGURES, write_monte_folder
+    from rocketsim.monte.runmeta import sidecar_path
+    from rocketsim.monte.study import (RunOptions, RunsInterrupted, check_replaceable, fly_runs, read_safe_area,
+                                       resolve_seed, simulation_failure)
     from rocketsim.monte.uncertainty import uncertainty_model
-    from rocketsim.output.folders import monte_refusal
-
-    from rocketsim.cli.plot_worker import MONTE_FIGURES, PlotWorker
+    from rocketsim.output.plot_worker import PlotWorker
 
     say = Printer(as_json=as_json, quiet=quiet)
     folder_path = output_dir(mission, out, "monte")
     runs_csv = folder_path / "runs.csv"
     # The figure helper is forked first: its matplotlib import overlaps the runs.
     with guarded(folder_path), PlotWorker(MONTE_FIGURES) as plots:
-        from rocketsim.output.run_files import run_files, run_jobs
         from rocketsim.output.units import check_units
 
         units = check_units(units)
@@ -164,47 +127,35 @@ def monte(
                      "cdp_mult": cdp_mult, "wind_mu": wind_mu, "wind_sigma": wind_sigma}
         model = uncertainty_model(loaded, overrides)
         count = n if n is not None else int((loaded.monte or {}).get("n", 500))
-        area = _safe_area(boundary, radius)
+        area = read_safe_area(boundary, radius)
         if scheduler is not None:
             from rocketsim.monte.cluster import import_distributed
 
             import_distributed()  # exit 2 with the install hint before any work
         with claim_output(mission, out, "monte", force) as folder:
-            reason = None if force else monte_refusal(folder.previous, runs_csv, count, resume)
-            if reason is not None:
-                raise InputError.single(str(folder_path), "", reason)
-            run_seed = _seed(seed, loaded, runs_csv, resume, count)
+            if not force:
+                check_replaceable(folder_path, folder.previous, runs_csv, count, resume)
+            run_seed = resolve_seed(seed, loaded, runs_csv, resume, count)
             prepared = prepare(loaded)  # reads the motor and atmosphere files: bad input stops here
             note_first_compile(not say.chatty)
             reporter = _Reporter(count, not say.chatty)
             start = time.perf_counter()
+            options = RunOptions(jobs=jobs, scheduler=scheduler, chunk_size=chunk_size,
+                                 ballistic_failure=ballistic_failure, resume=resume)
             try:
-                if scheduler is None:
-                    runs = run_monte_carlo(prepared, model, n=count, seed=run_seed, runs_csv=runs_csv, jobs=jobs,
-                                           ballistic_failure=ballistic_failure, resume=resume, progress=reporter)
-                else:
-                    runs = _cluster_runs(prepared, model, count, run_seed, runs_csv, scheduler, ballistic_failure,
-                                         resume, chunk_size, reporter, folder)
-            except KeyboardInterrupt:
+                runs = fly_runs(prepared, model, count, run_seed, runs_csv, folder, options, progress=reporter)
+            except RunsInterrupted as stop:
                 reporter.stop()
-                done = _record_interrupted(folder, prepared, runs_csv, run_seed, count)
-                raise fail(EXIT_INTERRUPTED, f"interrupted: {done:,} finished runs are in {runs_csv} "
+                if stop.cluster is not None:
+                    raise fail(EXIT_INTERRUPTED, stop.cluster, f"continue with --resume --seed {run_seed}") from None
+                raise fail(EXIT_INTERRUPTED, f"interrupted: {stop.done:,} finished runs are in {runs_csv} "
                            f"(continue with --resume --seed {run_seed})") from None
             finally:
                 reporter.stop()
             elapsed = time.perf_counter() - start
-            figures: list = []
-            summary, written = write_monte_outputs(runs, loaded, folder.path, model.as_dict(), area=area,
-                                                   draw=figures.extend)
-            # flight.png of the nominal run, then report.html with every figure (issue 16);
-            # the four figures draw on two cores, the report embeds them after.
-            extra = run_files("monte", runs.nominal, summary, loaded, folder.path, units=units,
-                              other_figures=[p.name for p in written if p.suffix == ".png"])
-            # The helper draws trajectory and landing, its fork flight.png and apogee.
-            plots.run(first=figures[:2], also=[*extra.figures, *figures[2:]])
-            run_jobs(extra.report)
-            written = [*written, *extra.paths]
-            folder.record([runs_csv, _sidecar(runs_csv), *written],
+            summary, written = write_monte_folder(runs, loaded, folder.path, model.as_dict(), area=area, units=units,
+                                                  plots=plots)
+            folder.record([runs_csv, sidecar_path(runs_csv), *written],
                           details={"runs": count, "finished": count, "seed": run_seed})
     for line in warning_lines(summary.get("warnings", ())):
         say.warn(line)
@@ -218,12 +169,9 @@ def monte(
         for failure in summary["failures"][:5]:
             error_console.print(f"run {failure['index']} failed: {failure['reason']}", markup=False)
     say.line(f"wrote {runs_csv} and {', '.join(p.name for p in written)} in {folder_path}")
-    nominal = next((f for f in summary["failures"] if f["index"] == 0), None)
-    if nominal is not None or (summary["n_runs"] and summary["n_failed"] == summary["n_runs"]):
-        # The unperturbed flight itself fails (or every run does): the statistics describe
-        # nothing a range can use, so a script must not read this as success.
-        reason = nominal["reason"] if nominal is not None else "every run failed"
-        raise fail(EXIT_SIMULATION, f"simulation failed: the nominal flight (run 0) failed: {reason}")
+    why = simulation_failure(summary)
+    if why is not None:  # a script must not read statistics of a failed nominal flight as success
+        raise fail(EXIT_SIMULATION, f"simulation failed: {why}")
     if strict:
         strict_exit(summary.get("warnings", ()))
 
@@ -237,60 +185,9 @@ def _check_options(n, jobs, chunk_size, radius, scheduler, sigmas: dict) -> None
     for option, value in sigmas.items():
         check_option(value, option, low=0.0)
     if scheduler is not None:
-        check_scheduler(scheduler)
+        from rocketsim.monte.cluster import parse_scheduler
 
-
-#: A Dask scheduler address: an optional protocol, a host, and a port (Dask needs the port).
-_ADDRESS = re.compile(r"^(?:(?P<proto>[a-z][a-z0-9+.-]*)://)?(?P<host>\[[0-9A-Fa-f:.]+\]|[^\s/:\[\]]+):(?P<port>\d{1,5})/?$")
-_PROTOCOLS = {"tcp", "tls", "ucx", "ws", "wss"}
-
-
-def check_scheduler(text: str) -> None:
-    """``local``, ``local:N`` or ``[PROTOCOL://]HOST:PORT``; an InputError naming --scheduler otherwise."""
-    from rocketsim.monte.cluster import parse_scheduler
-
-    kind, _ = parse_scheduler(text)
-    if kind == "local":
-        return
-    match = _ADDRESS.match(text.strip())
-    if match is None or not 1 <= int(match["port"]) <= 65535 or (match["proto"] or "tcp") not in _PROTOCOLS:
-        raise InputError.single("command line", "--scheduler",
-                                f"expected tcp://HOST:PORT (a Dask scheduler's address) or local:N, got {text!r}")
-
-
-def _sidecar(runs_csv: Path) -> Path:
-    from rocketsim.monte.runmeta import sidecar_path
-
-    return sidecar_path(runs_csv)
-
-
-def _record_interrupted(folder, prepared, runs_csv: Path, run_seed: int, count: int) -> int:
-    """After Ctrl-C: the marker says the Monte Carlo is unfinished, with how many runs are
-    done (so a fresh run refuses to replace them and --resume continues). Returns that count."""
-    from rocketsim.monte.runner import run_columns
-    from rocketsim.monte.runsfile import scan_runs
-
-    try:
-        done = int(scan_runs(runs_csv, run_columns(prepared), run_seed, count).done.sum())
-    except (OSError, InputError):
-        done = 0
-    folder.record([runs_csv, _sidecar(runs_csv)], complete=False, remove_stale=False,
-                  details={"runs": count, "finished": done, "seed": run_seed})
-    return done
-
-
-def _cluster_runs(prepared, model, count, run_seed, runs_csv, scheduler, ballistic_failure, resume, chunk_size, reporter,
-                  folder):
-    from rocketsim.monte.cluster import ClusterError, run_monte_carlo_cluster
-
-    try:
-        return run_monte_carlo_cluster(prepared, model, n=count, seed=run_seed, runs_csv=runs_csv, scheduler=scheduler,
-                                       ballistic_failure=ballistic_failure, resume=resume, chunk_size=chunk_size,
-                                       progress=reporter)
-    except ClusterError as exc:
-        reporter.stop()
-        _record_interrupted(folder, prepared, runs_csv, run_seed, count)
-        raise fail(EXIT_INTERRUPTED, str(exc), f"continue with --resume --seed {run_seed}") from None
+        parse_scheduler(scheduler)
 
 
 def register(app: typer.Typer) -> None:

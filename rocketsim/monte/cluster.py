@@ -1,4 +1,4 @@
-"""Monte Carlo runs on a Dask cluster (issue 9): 10⁵–10⁶ runs with bounded client memory.
+"""Monte Carlo runs on a Dask cluster: 10⁵–10⁶ runs with bounded client memory (docs/monte-carlo.md).
 
 The rows are the local runner's: :class:`rocketsim.monte.runner.RunJob` flies them and
 :mod:`rocketsim.monte.runsfile` writes them, so ``runs.csv`` is byte for byte the file
@@ -33,6 +33,7 @@ from __future__ import annotations
 import logging
 import math
 import os
+import re
 import time
 import uuid
 from collections.abc import Callable, Iterator
@@ -74,9 +75,16 @@ def import_distributed():
     return distributed
 
 
+#: A Dask scheduler address: an optional protocol, a host, and a port (Dask needs the port).
+_ADDRESS = re.compile(r"^(?:(?P<proto>[a-z][a-z0-9+.-]*)://)?(?P<host>\[[0-9A-Fa-f:.]+\]|[^\s/:\[\]]+):(?P<port>\d{1,5})/?$")
+_PROTOCOLS = {"tcp", "tls", "ucx", "ws", "wss"}
+
+
 def parse_scheduler(text: str) -> tuple[str, Any]:
-    """``("local", N)`` for ``local`` / ``local:N``, else ``("address", text)``."""
-    text = text.strip()
+    """``("local", N)`` for ``local`` / ``local:N``, else ``("address", text)`` for a
+    well-formed ``[PROTOCOL://]HOST:PORT``; an InputError naming --scheduler otherwise
+    (checked before any work, so a typo is one line, not a connection timeout)."""
+    given, text = text, text.strip()
     if text == "local" or text.startswith("local:"):
         count = text.partition(":")[2] or str(DEFAULT_LOCAL_WORKERS)
         if not count.isdigit() or int(count) < 1:
@@ -84,6 +92,10 @@ def parse_scheduler(text: str) -> tuple[str, Any]:
         return "local", int(count)
     if not text:
         raise InputError.single("--scheduler", "", "is empty; give tcp://HOST:PORT or local[:N]")
+    match = _ADDRESS.match(text)
+    if match is None or not 1 <= int(match["port"]) <= 65535 or (match["proto"] or "tcp") not in _PROTOCOLS:
+        raise InputError.single("command line", "--scheduler",
+                                f"expected tcp://HOST:PORT (a Dask scheduler's address) or local:N, got {given!r}")
     return "address", text
 
 

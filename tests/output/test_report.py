@@ -317,7 +317,7 @@ def test_plot_helper_runs_every_job_in_order(reports, tmp_path: Path, monkeypatc
     ``then`` jobs; without fork (or when the helper fails) the parent does all of it."""
     import os
 
-    from rocketsim.cli import plot_worker
+    from rocketsim.output import plot_worker
 
     if not fork:
         monkeypatch.delattr(os, "fork")
@@ -345,7 +345,7 @@ def test_plot_helper_does_not_wait_for_end_of_file(tmp_path: Path) -> None:
     import os
     import signal
 
-    from rocketsim.cli import plot_worker
+    from rocketsim.output import plot_worker
 
     with plot_worker.PlotWorker(preload=()) as worker:
         holder = os.fork()  # stands for a Monte Carlo worker still alive
@@ -373,7 +373,7 @@ def test_plot_helper_that_fails_leaves_the_work_to_the_parent(tmp_path: Path) ->
     """A job failing in the helper is run again here, where its error would show."""
     import os
 
-    from rocketsim.cli import plot_worker
+    from rocketsim.output import plot_worker
 
     with plot_worker.PlotWorker(preload=()) as worker:
         done = worker.run(first=[(_only_in, (os.getpid(), tmp_path / "a.txt"))])

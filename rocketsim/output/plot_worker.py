@@ -2,9 +2,12 @@
 
 A warm ``rocketsim fly`` spends about 0.5 s importing matplotlib (and its 3-D toolkit) and
 about 0.4 s waking the compiled kernel; a 500-run ``monte`` spends as long again drawing
-its four figures. Forking a helper at the start of the command lets the import overlap
-the flying on the machine's other core (issue 3: a warm ``fly`` in ≤ 1.5 s; issue 12: a
-500-run ``monte`` in ≤ 3 s). The parent later sends the work down a pipe as jobs: each is
+its four figures. Forking a helper before the work starts lets the import overlap the
+flying on the machine's other core (the targets: a warm ``fly`` process in ≤ 1.5 s, a
+500-run ``monte`` in ≤ 3 s; ``benchmarks/bench_fly.py`` measures the first). The folder
+writers (:func:`rocketsim.output.fly_folder.write_fly_outputs`, the Monte Carlo's and the
+delivery's) take a started worker; without one they draw in their own process. The
+parent later sends the work down a pipe as jobs: each is
 ``(function, args)``, a module-level function that writes one file atomically, pickled
 with its arguments. ``first`` jobs run in the helper; ``also`` jobs run at the same time in
 a second process forked from the helper once matplotlib is imported (two figures at once on
@@ -30,10 +33,9 @@ from types import TracebackType
 
 Job = tuple  # (function, args): a picklable module-level function writing one file
 
-#: What the helper imports while the parent works: ``fly``'s figures.
+#: What the helper imports while the parent works: ``fly``'s figures (the Monte Carlo
+#: names its own, :data:`rocketsim.monte.folder.MONTE_FIGURES`).
 FLY_FIGURES = ("rocketsim.output.plots", "rocketsim.output.flight_plot", "rocketsim.output.flight_files")
-#: ``monte``'s: its three dispersion figures and the nominal flight's flight.png.
-MONTE_FIGURES = ("rocketsim.monte.figures", "rocketsim.output.flight_plot")
 
 _HEADER = struct.Struct("<Q")  # payload length, bytes
 
