@@ -201,15 +201,12 @@ def warning_lines(warnings: Any) -> list[str]:
 
 def strict_exit(warnings: Any) -> None:
     """With ``--strict``: raise exit 5 when ``warnings`` (a summary's list) holds a safety
-    warning (DESIGN §3 codes, ``rocketsim.flight.safety.SAFETY_CODES``; other notes pass)."""
-    from rocketsim.flight.safety import SAFETY_CODES
+    warning (:func:`rocketsim.output.exit_policy.strict_failure`; other notes pass)."""
+    from rocketsim.output.exit_policy import strict_failure
 
-    found = [w for w in (warnings or ()) if not isinstance(w, dict) or w.get("code") in SAFETY_CODES]
-    if found:
-        codes = sorted({w.get("code") for w in found if isinstance(w, dict) and w.get("code")})
-        named = f" ({', '.join(codes)})" if codes else ""
-        raise fail(EXIT_STRICT, f"--strict: {len(found)} safety warning{'s' if len(found) != 1 else ''}{named}; "
-                   "the results are written")
+    message = strict_failure(warnings)
+    if message is not None:
+        raise fail(EXIT_STRICT, message)
 
 
 def input_notes(mission: Any) -> list[str]:

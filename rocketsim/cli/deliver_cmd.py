@@ -3,18 +3,17 @@
 (the upper stage of a staged mission) on a target (manual §3.6–3.7).
 
 Each flight of the search is printed as it finishes; the final setting's flight is
-written into ``out/<stem>-deliver/`` (or ``-o DIR``; claimed before the first flight) like
-``rocketsim fly`` does, with ``declination_deg``, ``bearing_deg``,
-``iterations`` and ``miss_distance_m`` added to ``summary.json`` and the target marked on
-``trajectory.png``. A target that cannot be reached exits 4 with the closest landing found.
+written into ``out/<stem>-deliver/`` (or ``-o DIR``; claimed before the first flight) by
+:func:`rocketsim.deliver.files.write_deliver_outputs`: like ``rocketsim fly``'s, with
+``declination_deg``, ``bearing_deg``, ``iterations`` and ``miss_distance_m`` added to
+``summary.json`` and the target marked on ``trajectory.png``. A target that cannot be reached exits 4 with the closest landing found.
 """
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
-from typing import Any, Optional
+from typing import Optional
 
 import typer
 from rich.table import Table
@@ -95,27 +94,6 @@ def history_table(history, target: tuple[float, float], title: str) -> Table:
     return table
 
 
-def delivery_keys(result) -> dict[str, Any]:
-    """The keys delivery adds to ``summary.json`` (DESIGN §3)."""
-    return {
-        "declination_deg": round(result.declination_deg, 4),
-        "bearing_deg": round(result.bearing_deg, 4),
-        "iterations": result.iterations,
-        "miss_distance_m": round(result.miss_distance_m, 3),
-    }
-
-
-def write_delivery_files(result, folder: Path, target: tuple[float, float]) -> list[Path]:
-    """Write the final flight's files (like ``fly``) with the delivery keys in summary.json;
-    returns the paths written, summary.json last."""
-    from rocketsim.output.flight_files import write_flight_outputs
-
-    extra = {**delivery_keys(result), "target": {"x_m": round(target[0], 3), "y_m": round(target[1], 3)}}
-    written = write_flight_outputs(result.flight, folder, target=target, summary_extra=extra)
-    summary = Path(folder) / "summary.json"
-    return [p for p in written if Path(p) != summary] + [summary]
-
-
 def deliver(
     mission: Path = typer.Argument(DEFAULT_MISSION, help="Mission TOML file."),
     target: Optional[str] = typer.Option(None, "--target", help="Target X,Y in m east,north of the pad, e.g. 300,-120."),
@@ -141,7 +119,7 @@ def deliver(
         raise fail(EXIT_INPUT, "command line: give the target with exactly one of --target X,Y or --target-latlon LAT,LON")
     folder_path = output_dir(mission, out, "deliver")
     with guarded(folder_path):
-        from rocketsim.output.run_files import run_files, run_jobs
+        from rocketsim.deliver.files import write_deliver_outputs
         from rocketsim.output.units import check_units
 
         units = check_units(units)
@@ -172,12 +150,8 @@ def deliver(
             except DeliveryError as exc:
                 say.table(history_table(flights, goal, f"{loaded.name}: not delivered"))
                 raise fail(EXIT_DELIVERY, f"delivery failed: {exc}") from None
-            written = write_delivery_files(result, folder.path, goal)
-            summary = json.loads(written[-1].read_text(encoding="utf-8"))
-            # flight.png of the final setting's flight, then report.html (issue 16).
-            extra = run_files("deliver", result.flight, summary, loaded, folder.path, units=units)
-            run_jobs(extra.figures, extra.report)
-            folder.record([*written, *extra.paths])
+            summary, written = write_deliver_outputs(result, loaded, folder.path, goal, units=units)
+            folder.record(written)
     for line in warning_lines(summary.get("warnings", ())):
         say.warn(line)
     say.json(summary)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any, Optional
+from typing import Optional
 
 import typer
 
@@ -127,32 +127,6 @@ def guide_table(result, title: str, width: int):
     return table
 
 
-def guide_document(result, files: list[Path]) -> dict[str, Any]:
-    """The --json document: the mission, the mount, the selection and every row in order."""
-    from rocketsim import __version__
-    from rocketsim.filehash import file_sha256
-
-    mission = result.mission
-    rows = [{"rank": k, **r.as_dict()} for k, r in enumerate(result.rows, start=1)]
-    return {
-        "rocketsim_version": __version__,
-        "mission": mission.name,
-        "mission_file": str(mission.path) if mission.path is not None else None,
-        "mission_sha256": file_sha256(mission.path),
-        "mount": result.mount.as_dict(),
-        "selection": {"impulse_class": result.selection.impulse_class, "maker": result.selection.maker,
-                      "diameter_mm": result.mount.diameter_mm},
-        "target_apogee_m": result.target_apogee_m,
-        "sorted_by": "closeness to the target apogee" if result.target_apogee_m is not None else "apogee",
-        "n_motors": len(result.rows),
-        "n_safe": len(result.safe),
-        "n_failed": sum(r.status != "ok" for r in result.rows),
-        "elapsed_s": round(result.elapsed_s, 3),
-        "files": [str(p) for p in files],
-        "rows": rows,
-    }
-
-
 def guide(
     mission: Path = typer.Argument(DEFAULT_MISSION, help="Mission TOML file."),
     klass: Optional[str] = typer.Option(None, "--class", help="Only this impulse class: A … O."),
@@ -174,7 +148,7 @@ def guide(
     folder_path = output_dir(mission, out, "guide")
     with guarded(folder_path):
         from rocketsim.guide import find_mount, run_guide
-        from rocketsim.guide.files import write_guide_csv, write_guide_png
+        from rocketsim.guide.files import guide_document, simulation_failure, strict_failure, write_guide_outputs
         from rocketsim.mission.loader import load_mission
         from rocketsim.motors.library import catalogue
 
@@ -196,8 +170,7 @@ def guide(
                                    progress=progress)
             finally:
                 progress.stop()
-            written = [write_guide_csv(result, folder.path / "guide.csv"),
-                       write_guide_png(result, folder.path / "guide.png")]
+            written = write_guide_outputs(result, folder.path)
             folder.record(written, details={"motors": len(result.rows), "safe": len(result.safe)})
     say.json(guide_document(result, written))
     target = f", ranked by closeness to {apogee:,.0f} m" if apogee is not None else ", by apogee"
@@ -206,11 +179,12 @@ def guide(
                                   f"{target} ({len(result.safe)} safe, {result.elapsed_s:.1f} s)",
                           console.width))
     say.line(f"outputs in {folder_path}/")
-    if all(r.status != "ok" for r in result.rows):
-        raise fail(EXIT_SIMULATION, f"simulation failed: the flight failed on every motor ({result.rows[0].reason})")
-    if strict and not result.safe:
-        raise fail(EXIT_STRICT, f"--strict: none of the {len(result.rows)} motors flies without a safety warning; "
-                   "the results are written")
+    failed = simulation_failure(result)
+    if failed is not None:
+        raise fail(EXIT_SIMULATION, f"simulation failed: {failed}")
+    unsafe = strict_failure(result)
+    if strict and unsafe is not None:
+        raise fail(EXIT_STRICT, unsafe)
     if not result.safe:
         say.warn("no motor flies without a safety warning")
 

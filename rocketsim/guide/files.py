@@ -1,6 +1,7 @@
 """The motor guide's files: ``guide.csv`` (one row per motor) and ``guide.png`` (apogee
-against total impulse). Both written atomically; the figure function returns a
-:class:`matplotlib.figure.Figure` and never shows it.
+against total impulse), both written atomically by :func:`write_guide_outputs` in one call
+(docs/guide.md); :func:`guide_document` is the same result as one JSON-ready dict. The
+figure function returns a :class:`matplotlib.figure.Figure` and never shows it.
 """
 
 from __future__ import annotations
@@ -8,7 +9,9 @@ from __future__ import annotations
 import csv
 import io
 import math
+import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -168,3 +171,54 @@ def _impulse_classes(ax) -> None:
 def write_guide_png(result: GuideResult, path: str | Path) -> Path:
     """Draw :func:`guide_figure` and write it atomically; returns its path."""
     return save_figure(guide_figure(result), path)
+
+
+def write_guide_outputs(result: GuideResult, folder: str | os.PathLike[str]) -> list[Path]:
+    """Write ``guide.csv`` and ``guide.png`` of ``result`` into ``folder`` (created if
+    missing); returns their paths."""
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    return [write_guide_csv(result, out / "guide.csv"), write_guide_png(result, out / "guide.png")]
+
+
+def guide_document(result: GuideResult, files: list[Path]) -> dict[str, Any]:
+    """The guide as one JSON-ready document (``rocketsim guide --json``): the mission, the
+    mount, the selection and every row in the guide's order, and the ``files`` written."""
+    from rocketsim import __version__
+    from rocketsim.filehash import file_sha256
+
+    mission = result.mission
+    rows = [{"rank": k, **r.as_dict()} for k, r in enumerate(result.rows, start=1)]
+    return {
+        "rocketsim_version": __version__,
+        "mission": mission.name,
+        "mission_file": str(mission.path) if mission.path is not None else None,
+        "mission_sha256": file_sha256(mission.path),
+        "mount": result.mount.as_dict(),
+        "selection": {"impulse_class": result.selection.impulse_class, "maker": result.selection.maker,
+                      "diameter_mm": result.mount.diameter_mm},
+        "target_apogee_m": result.target_apogee_m,
+        "sorted_by": "closeness to the target apogee" if result.target_apogee_m is not None else "apogee",
+        "n_motors": len(result.rows),
+        "n_safe": len(result.safe),
+        "n_failed": sum(r.status != "ok" for r in result.rows),
+        "elapsed_s": round(result.elapsed_s, 3),
+        "files": [str(p) for p in files],
+        "rows": rows,
+    }
+
+
+def simulation_failure(result: GuideResult) -> str | None:
+    """Why the guide counts as a failed simulation (exit 3), or None: the flight failed on
+    every motor."""
+    if all(r.status != "ok" for r in result.rows):
+        return f"the flight failed on every motor ({result.rows[0].reason})"
+    return None
+
+
+def strict_failure(result: GuideResult) -> str | None:
+    """The ``--strict`` failure message (exit 5), or None: no motor flies without a safety
+    warning."""
+    if result.safe:
+        return None
+    return f"--strict: none of the {len(result.rows)} motors flies without a safety warning; the results are written"
