@@ -1,4 +1,4 @@
-"""Atomic file writes (DESIGN §1: an interrupted run never leaves a half-written file).
+"""Atomic file writes: an interrupted run never leaves a half-written file.
 
 Every writer goes through :func:`atomic_open`: the content is written to a temporary file
 in the target's own folder (so the final rename never crosses a file system), flushed and
@@ -10,6 +10,7 @@ writing (a full disk, a read-only folder) is re-raised naming the target file.
 
 from __future__ import annotations
 
+import errno
 import io
 import os
 import tempfile
@@ -102,3 +103,35 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     with atomic_open(path, "wb") as f:
         f.write(data)
     return Path(path)
+
+
+def atomic_create_text(path: str | os.PathLike[str], text: str, encoding: str = "utf-8") -> Path:
+    """Write ``text`` to ``path`` atomically as a NEW file; returns the path.
+
+    Unlike :func:`atomic_write_text`, which replaces the target, the last step is a hard
+    link from the complete temporary sibling, which fails with :class:`FileExistsError` if
+    ``path`` exists, so a file that appears meanwhile is not overwritten either. Where the
+    file system has no hard links it falls back to an existence check and a rename.
+    """
+    target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    tmp = Path(tmp_name)
+    try:
+        with os.fdopen(fd, "w", encoding=encoding, newline="\n") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.chmod(tmp, NEW_FILE_MODE)
+        try:
+            os.link(tmp, target)
+        except FileExistsError:
+            raise
+        except OSError:  # no hard links on this file system
+            if target.exists():
+                raise FileExistsError(errno.EEXIST, os.strerror(errno.EEXIST), str(target)) from None
+            os.replace(tmp, target)
+    finally:
+        tmp.unlink(missing_ok=True)
+    _fsync_dir(folder)
+    return target

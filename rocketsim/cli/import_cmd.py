@@ -1,6 +1,6 @@
 """``rocketsim import DESIGN -o mission.toml``: a Rocksim or OpenRocket design → a mission TOML.
 
-A thin layer over :mod:`rocketsim.importers.design` (DESIGN §2.3): one design (Rocksim
+A thin layer over :mod:`rocketsim.importers.design` (docs/commands.md): one design (Rocksim
 ``.rkt`` or OpenRocket ``.ork``, told apart by content), or the manual's three-file
 Rocksim route (``--combined A.rkt --booster B.rkt --upper C.rkt``). ``--config`` picks an
 OpenRocket motor configuration (name, id or number; default the design's selected one)
@@ -15,8 +15,6 @@ beside the written mission), so a misspelt motor fails here, not at ``fly``.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 from typing import Optional
 
@@ -36,13 +34,11 @@ def _check_motor(name: str | None, option: str, output: Path) -> None:
 
 
 def _write_new(path: Path, text: str, force: bool) -> None:
-    """Write ``text`` to ``path`` atomically (temporary sibling, fsync, then rename).
+    """Write ``text`` to ``path`` atomically: over an existing file only with ``force``
+    (:func:`rocketsim.atomic.atomic_write_text`), else as a new file that is never written
+    over, even one appearing meanwhile (:func:`rocketsim.atomic.atomic_create_text`)."""
+    from rocketsim.atomic import atomic_create_text, atomic_write_text
 
-    Without ``force`` the final step is a hard link, which fails if ``path`` exists, so a
-    file that appears meanwhile is not overwritten either (``output/atomic.py`` replaces a
-    target, which is what ``--force`` asks for); where hard links are not supported it
-    falls back to an existence check and a rename.
-    """
     folder = path.parent if str(path.parent) else Path(".")
     if not folder.is_dir():
         raise fail(EXIT_INPUT, f"{path}: the folder {folder} does not exist")
@@ -50,34 +46,13 @@ def _write_new(path: Path, text: str, force: bool) -> None:
         raise fail(EXIT_INPUT, f"{path}: already exists; use --force to overwrite it")
     try:
         if force:
-            from rocketsim.atomic import atomic_write_text
-
             atomic_write_text(path, text)
         else:
-            _link_new(path, folder, text)
+            atomic_create_text(path, text)
+    except FileExistsError:
+        raise fail(EXIT_INPUT, f"{path}: already exists; use --force to overwrite it") from None
     except OSError as exc:
         raise fail(EXIT_INPUT, f"{path}: cannot write the file ({exc.strerror or exc})") from None
-
-
-def _link_new(path: Path, folder: Path, text: str) -> None:
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-    tmp = Path(tmp_name)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.chmod(tmp, 0o644)
-        try:
-            os.link(tmp, path)
-        except FileExistsError:
-            raise fail(EXIT_INPUT, f"{path}: already exists; use --force to overwrite it") from None
-        except OSError:  # no hard links on this file system
-            if path.exists():
-                raise fail(EXIT_INPUT, f"{path}: already exists; use --force to overwrite it") from None
-            os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def import_design(
