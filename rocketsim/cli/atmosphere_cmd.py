@@ -1,5 +1,6 @@
 """``rocketsim atmosphere [MISSION] -o table.csv``: the atmosphere table a mission flies
-through, as a CSV (DESIGN §5 header) plus ``atmosphere.png`` beside it.
+through, as a CSV (the atmosphere table's header, docs/atmosphere.md) plus ``atmosphere.png``
+beside it.
 
 Without ``-o`` both go to the command's own folder, ``out/<stem>-atmosphere/``, under the
 folder rules every folder command follows (:mod:`rocketsim.output.folders`: a marker
@@ -7,9 +8,9 @@ naming the command and mission, a lock while writing, a refusal of a folder hold
 another command's or mission's results unless ``--force``), never into fly's
 ``out/<stem>/``. ``-o FILE`` names the CSV as before (no folder claimed).
 
-The table is exactly :func:`rocketsim.flight.fly.mission_atmosphere` of the mission (any
-source, extended to 86 km, with the optional constant wind), so what a flyer inspects is
-what ``fly`` uses. The plot's default range ends at 15 km ASL or where the source's own
+The files are :func:`rocketsim.output.atmosphere_files.write_atmosphere_outputs`' (the table
+exactly the one ``fly`` uses: any source, extended to 86 km, with the optional constant
+wind). The plot's default range ends at 15 km ASL or where the source's own
 data ends, whichever is lower (see :mod:`rocketsim.output.atmosphere_plot`).
 """
 
@@ -25,50 +26,11 @@ from rocketsim.cli.common import (
     DEFAULT_MISSION, EXIT_INPUT, Printer, check_option, claim_output, fail, force_option, guarded, json_option,
     output_dir, quiet_option,
 )
-from rocketsim.errors import InputError
 
 PNG_NAME = "atmosphere.png"
 CSV_NAME = "atmosphere.csv"
 #: Highest --top accepted: the table ends at 86 km (the US Standard Atmosphere's top).
 MAX_TOP_M = 86_000.0
-
-
-def _source_name(mission) -> str:
-    """Short label of the mission's atmosphere source for the plot title."""
-    spec = mission.atmosphere
-    files: list[Path] = []
-    if spec.file is not None:
-        files = [Path(spec.file)]
-    elif isinstance(spec.files, dict):
-        files = [Path(p) for p in spec.files.values()]
-    elif spec.files:
-        files = [Path(p) for p in spec.files]
-    text = f"source {spec.source}"
-    if files:
-        names = ", ".join(p.name for p in files[:3]) + (", ..." if len(files) > 3 else "")
-        text += f" ({names})"
-    if spec.time is not None:
-        text += f" at {spec.time.isoformat(sep=' ')}"
-    if spec.wind is not None:
-        text += f" + constant wind {spec.wind.speed:g} m/s from {spec.wind.from_deg:g}°"
-    return text
-
-
-def _write(loaded, top: float | None, csv_path: Path, png_path: Path):
-    """Build the mission's table, check ``--top``, write the CSV and the plot; returns
-    (table, top of the source's own data in m ASL, pad altitude in m ASL)."""
-    from rocketsim.mission.atmosphere import build_atmosphere_and_top
-    from rocketsim.formats.atmosphere_csv import write_atmosphere_csv
-    from rocketsim.output.atmosphere_plot import atmosphere_figure
-    from rocketsim.output.figure_file import save_figure
-
-    table, source_top = build_atmosphere_and_top(loaded.atmosphere, loaded.launch.site, loaded.source_label)
-    site = loaded.launch.site.altitude
-    if top is not None and top <= site:
-        raise InputError.single("command line", "--top", f"must be above the pad ({site:g} m ASL), got {top:g}")
-    write_atmosphere_csv(table, csv_path)
-    save_figure(atmosphere_figure(table, site, top, source_top_m=source_top, title=_source_name(loaded)), png_path)
-    return table, source_top, site
 
 
 def atmosphere(
@@ -86,6 +48,7 @@ def atmosphere(
     import numpy as np  # here, not at module level: `rocketsim --help` need not load numpy
 
     from rocketsim.mission.loader import load_mission
+    from rocketsim.output.atmosphere_files import source_label, write_atmosphere_outputs
     from rocketsim.output.atmosphere_plot import wind_from_deg
     from rocketsim.output.folders import check_file_output
 
@@ -101,11 +64,12 @@ def atmosphere(
             say.note(line)
         if output is None:  # the command's own folder, claimed before reading the weather
             with claim_output(mission, None, "atmosphere", force) as folder:
-                table, source_top, site = _write(loaded, top, csv_path, png_path)
+                files = write_atmosphere_outputs(loaded, csv_path, png_path, top)
                 folder.record([csv_path, png_path])
         else:
             check_file_output(csv_path)  # before reading the weather: an unwritable output is exit 2 now
-            table, source_top, site = _write(loaded, top, csv_path, png_path)
+            files = write_atmosphere_outputs(loaded, csv_path, png_path, top)
+    table, source_top, site = files.table, files.source_top_m, files.pad_altitude_m
 
     east, north, _, rho, temp = table.sample(site)
     speed = float(np.hypot(east, north))
@@ -114,7 +78,7 @@ def atmosphere(
     z = table.altitude_m
     extended = f" (source data to {source_top:.0f} m; ISA-based above)" if source_top < z[-1] - 1.0 else ""
     for line in (
-        f"{_source_name(loaded)}: {z.size} levels, {z[0]:.0f} to {z[-1]:.0f} m ASL{extended}",
+        f"{source_label(loaded)}: {z.size} levels, {z[0]:.0f} to {z[-1]:.0f} m ASL{extended}",
         f"at the pad ({site:.0f} m ASL): wind {wind}, {temp - 273.15:.1f} °C, {rho:.3f} kg/m³",
         f"wrote {csv_path} and {png_path}",
     ):

@@ -1,4 +1,4 @@
-"""What every command shares: options, printing, output folders, errors and exit codes (DESIGN §1).
+"""What every command shares: options, printing, output folders, errors and exit codes (docs/commands.md).
 
 How a command uses this module (every command: fly, monte, deliver, info, motors, import,
 atmosphere, init)::
@@ -81,7 +81,7 @@ DEFAULT_MISSION = Path("mission.toml")
 console = Console(highlight=False)
 error_console = Console(stderr=True, highlight=False)
 
-#: The default output folder of each folder command, after ``out/<mission stem>`` (DESIGN §1).
+#: The default output folder of each folder command, after ``out/<mission stem>`` (docs/outputs.md).
 FOLDER_SUFFIX = {"fly": "", "monte": "-monte", "deliver": "-deliver", "info": "-info", "atmosphere": "-atmosphere"}
 
 
@@ -107,7 +107,7 @@ def force_option(what: str = "write into an output folder holding other results"
 
 
 def strict_option() -> Any:
-    """``--strict``: exit 5 when the results carry a safety warning (DESIGN §1, §3)."""
+    """``--strict``: exit 5 when the results carry a safety warning (docs/safety.md)."""
     return typer.Option(False, "--strict", help="Exit 5 when there is a safety warning (results are still written).")
 
 
@@ -211,8 +211,8 @@ def strict_exit(warnings: Any) -> None:
 
 def input_notes(mission: Any) -> list[str]:
     """Notes about what the tool fills in for the mission's inputs: an atmosphere table
-    without density, temperature or vertical wind (ISA / 0 are used; DESIGN §5, issue 15)."""
-    spec = getattr(mission, "atmosphere", None)
+    without density, temperature or vertical wind (ISA / 0 are used; docs/atmosphere.md)."""
+    spec = mission.atmosphere
     if spec is None or spec.source != "table" or spec.file is None:
         return []
     from rocketsim.formats.atmosphere_csv import fill_note, filled_columns
@@ -297,7 +297,8 @@ def output_dir(mission_path: Path, out: Path | None, command: str = "fly") -> Pa
 
 @contextmanager
 def claim_output(mission_path: Path, out: Path | None, command: str, force: bool) -> Iterator[Any]:
-    """Claim the command's output folder for the duration of the block (DESIGN §1).
+    """Claim the command's output folder for the duration of the block (the folder rules of
+    docs/outputs.md).
 
     Yields a :class:`rocketsim.output.folders.OutputFolder`: ``.path`` is the folder;
     call ``.record(paths_written)`` when the results are complete (writes the marker and

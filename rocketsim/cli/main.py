@@ -1,4 +1,4 @@
-"""The ``rocketsim`` command: a thin typer layer over the library (DESIGN §1).
+"""The ``rocketsim`` command: a thin typer layer over the library (docs/commands.md).
 
 Each command lives in its own module with a ``register(app)`` function; this file is only
 the list of commands, ``--version``, and the process-level behaviour of :func:`main`. The

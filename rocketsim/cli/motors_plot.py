@@ -6,8 +6,8 @@
   time, size, masses, delays, data source, file).
 * :func:`overlay_figure`: a few motors on one axes, each labelled with its impulse.
 
-Figures are made without pyplot and styled by :mod:`rocketsim.output.plot_style` (STYLE
-§10); the command saves them with :func:`rocketsim.output.figure_file.save_figure`. They live
+Figures are made without pyplot and styled by :mod:`rocketsim.output.plot_style` (the
+project's one figure style); the command saves them with :func:`rocketsim.output.figure_file.save_figure`. They live
 beside the command because only the command draws motors; the library returns Motors.
 """
 
