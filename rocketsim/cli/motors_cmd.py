@@ -9,12 +9,12 @@ diameter, length, delays, masses and data source. ``--json`` prints the rows as 
 list alone on stdout; ``--quiet`` prints nothing there; ``--plot DIR`` writes one PNG per
 motor found (and ``thrust_curves.png`` comparing them when 2 to 8 are found), for at most
 :data:`MAX_PLOTS` motors. Unreadable motor files in a user's folder are skipped with a
-warning on stderr. Bad options exit 2 with one line.
+warning on stderr. Bad options exit 2 with one line. The search is
+:func:`rocketsim.motors.search.search`, the figures :mod:`rocketsim.output.motor_plot`'s.
 """
 
 from __future__ import annotations
 
-import fnmatch
 import math
 from pathlib import Path
 from typing import Optional
@@ -25,8 +25,6 @@ from rocketsim.cli.common import EXIT_INPUT, Printer, fail, guarded, json_option
 
 #: Most motors ``--plot`` draws at once (each PNG takes ~0.2 s; hundreds help nobody).
 MAX_PLOTS = 40
-#: ``--diameter`` matches motors within this many mm (files say 75 or 76 for one case size).
-DIAMETER_TOLERANCE_MM = 1.0
 
 
 def _check_options(klass: str | None, diameter: float | None, maker: str | None, low: float | None,
@@ -58,32 +56,14 @@ def _check_options(klass: str | None, diameter: float | None, maker: str | None,
 
 def _nothing_found(pattern: str | None, klass: str | None, diameter: float | None, maker: str | None,
                    low: float | None, high: float | None, cat) -> str:
-    """The line saying that nothing matched: what was asked for (only what the user typed),
-    and for a pattern the nearest motor names. An empty search is an answer, not an error
-    (exit 0, like an empty ``--json`` list): the query was valid."""
-    from rocketsim.motors.library import suggest
+    """The line saying that nothing matched, naming only the options the user typed
+    (exit 0, like an empty ``--json`` list: :func:`rocketsim.motors.search.nothing_found`)."""
+    from rocketsim.motors.search import nothing_found
 
     asked = [f"{flag} {value:g}" if isinstance(value, float) else f"{flag} {value}"
              for flag, value in (("--class", klass), ("--diameter", diameter), ("--maker", maker),
                                  ("--min-impulse", low), ("--max-impulse", high)) if value is not None]
-    if pattern is None:
-        return f"no motor matches {' '.join(asked)}"
-    text = f"no motor matches {pattern!r}" + (f" with {' '.join(asked)}" if asked else "")
-    plain = "".join(c for c in pattern if c not in "*?[]").strip()
-    hints = suggest(plain, [f.folder for f in cat.folders]) if plain else []
-    return text + (f"; did you mean {', '.join(hints)}?" if hints else "")
-
-
-def _matches_pattern(entry, pattern: str) -> bool:
-    """Shell-style match (any case) on code, designation, common name, file, maker + code, or a
-    relabelled motor's other name ("Estes G40")."""
-    wanted = pattern.upper()
-    from rocketsim.formats.motor_makers import maker_name
-
-    aliases = tuple(f"{maker_name(a.partition(':')[0])} {a.partition(':')[2]}" for a in entry.aliases)
-    names = (entry.code, entry.designation, entry.common_name, entry.file, entry.file.rsplit(".", 1)[0],
-             f"{entry.manufacturer} {entry.code}", f"{entry.manufacturer} {entry.designation}", *aliases)
-    return any(name and fnmatch.fnmatchcase(name.upper(), wanted) for name in names)
+    return nothing_found(pattern, asked, [f.folder for f in cat.folders])
 
 
 #: Columns of the listing in display order: (header, justify). :data:`PRIORITY` says which
@@ -140,22 +120,6 @@ def _table(rows, show_curve: bool, hidden: int, width: int):
     return table
 
 
-def _plot(rows, folder: Path, say: Printer) -> list[Path]:
-    """Write the PNGs of ``rows`` into ``folder``; the paths written."""
-    from rocketsim.cli.motors_plot import MAX_OVERLAY, motor_figure, overlay_figure
-    from rocketsim.output.figure_file import save_figure
-    from rocketsim.motors.library import load_entry
-
-    folder.mkdir(parents=True, exist_ok=True)
-    pairs = [(e, load_entry(e)) for e in rows]
-    written = []
-    for entry, motor in pairs:
-        written.append(save_figure(motor_figure(entry, motor), folder / (entry.file.rsplit(".", 1)[0] + ".png")))
-    if 2 <= len(pairs) <= MAX_OVERLAY:
-        written.append(save_figure(overlay_figure(pairs), folder / "thrust_curves.png"))
-    return written
-
-
 def motors(
     pattern: Optional[str] = typer.Argument(None, help="Shell-style filter on code, designation, file or 'maker code', "
                                                        "e.g. 'K*' (default: every motor)."),
@@ -172,6 +136,7 @@ def motors(
 ) -> None:
     """Search the motor library: shipped motors/, $ROCKETSIM_MOTOR_PATH and ./motors."""
     from rocketsim.motors.library import catalogue
+    from rocketsim.motors.search import MotorQuery, search
 
     say = Printer(as_json=as_json, quiet=quiet)
     wanted_class, key = _check_options(klass, diameter, maker, min_impulse, max_impulse)
@@ -180,28 +145,25 @@ def motors(
         cat = catalogue([local] if local.is_dir() else None)
         for skipped in cat.skipped:
             say.warn(f"skipped unreadable motor file {skipped.summary()}")
-        found = [e for e in cat.entries if (pattern is None or _matches_pattern(e, pattern))
-                 and (wanted_class is None or e.impulse_class == wanted_class)
-                 and (key is None or e.maker == key)
-                 and (diameter is None or abs(e.diameter_mm - diameter) <= DIAMETER_TOLERANCE_MM)
-                 and (min_impulse is None or e.total_impulse_ns >= min_impulse)
-                 and (max_impulse is None or e.total_impulse_ns <= max_impulse)]
-        rows = sorted((e for e in found if every_curve or e.chosen),
-                      key=lambda e: (e.total_impulse_ns, e.manufacturer, e.code, not e.chosen, e.file))
+        result = search(cat.entries, MotorQuery(pattern, wanted_class, key, diameter, min_impulse, max_impulse,
+                                                every_curve))
+        rows = list(result.rows)
         if plot is not None and rows:
             motors_found = len({(e.folder, e.motor) for e in rows})
             if len(rows) > MAX_PLOTS:
                 raise fail(EXIT_INPUT, f"rocketsim motors: --plot: {len(rows)} curves of {motors_found} motors match; "
                                        f"narrow the search to at most {MAX_PLOTS} (a pattern, --class, --diameter, "
                                        "--maker, an impulse range)")
-            written = _plot(rows, plot, say)
+            from rocketsim.output.motor_plot import write_motor_plots  # matplotlib: only when drawing
+
+            written = write_motor_plots(rows, plot)
         else:
             written = []
     say.json([e.record() for e in rows])
     if rows:
         from rocketsim.cli.common import console
 
-        say.table(_table(rows, every_curve, 0 if every_curve else len(found) - len(rows), console.width))
+        say.table(_table(rows, every_curve, 0 if every_curve else result.matched - len(rows), console.width))
     else:
         say.line(_nothing_found(pattern, klass, diameter, maker, min_impulse, max_impulse, cat))
     for path in written:

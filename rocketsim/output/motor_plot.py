@@ -5,13 +5,18 @@
   burn, and a box with the figures a flyer compares (impulse, average and peak thrust, burn
   time, size, masses, delays, data source, file).
 * :func:`overlay_figure`: a few motors on one axes, each labelled with its impulse.
+* :func:`write_motor_plots`: both written into a folder, the files ``rocketsim motors
+  --plot DIR`` makes.
 
 Figures are made without pyplot and styled by :mod:`rocketsim.output.plot_style` (the
-project's one figure style); the command saves them with :func:`rocketsim.output.figure_file.save_figure`. They live
-beside the command because only the command draws motors; the library returns Motors.
+project's one figure style) and saved with :func:`rocketsim.output.figure_file.save_figure`.
 """
 
 from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -103,3 +108,21 @@ def overlay_figure(pairs: list[tuple[MotorEntry, Motor]]) -> Figure:
     ax.legend(fontsize=FONT_SIZE - 0.5, loc="best", framealpha=0.9)
     ax.set_title(f"thrust curves of {len(pairs)} motors", fontsize=FONT_SIZE + 2)
     return fig
+
+
+def write_motor_plots(entries: Sequence[MotorEntry], folder: str | os.PathLike[str]) -> list[Path]:
+    """Write one ``<file stem>.png`` per motor curve of ``entries`` into ``folder`` (created
+    if missing), and ``thrust_curves.png`` overlaying them when there are 2 to
+    :data:`MAX_OVERLAY`; returns the paths written."""
+    from rocketsim.motors.library import load_entry
+    from rocketsim.output.figure_file import save_figure
+
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    pairs = [(e, load_entry(e)) for e in entries]
+    written = []
+    for entry, motor in pairs:
+        written.append(save_figure(motor_figure(entry, motor), out / (entry.file.rsplit(".", 1)[0] + ".png")))
+    if 2 <= len(pairs) <= MAX_OVERLAY:
+        written.append(save_figure(overlay_figure(pairs), out / "thrust_curves.png"))
+    return written
