@@ -9,6 +9,7 @@ The main entry points are importable from the package itself::
     mission = rocketsim.load_mission("missions/clv2s1_k660.toml")
     result = rocketsim.fly(mission)
     print(rocketsim.flight_summary(result)["apogee"])
+    summary, files = rocketsim.write_fly_outputs(result, mission, "out/clv2")  # what `rocketsim fly` writes
 
 They load on first use, so ``import rocketsim`` (and the CLI's start-up) stays light.
 The launch-angle optimiser is ``rocketsim.deliver.deliver`` (the name ``rocketsim.deliver``
@@ -30,6 +31,10 @@ _EXPORTS: dict[str, str] = {
     "prepare": "rocketsim.flight.fly",
     "FlightResult": "rocketsim.flight.fly",
     "flight_summary": "rocketsim.flight.summary",
+    "write_fly_outputs": "rocketsim.output.fly_folder",
+    "write_monte_folder": "rocketsim.monte.folder",
+    "write_deliver_outputs": "rocketsim.deliver.files",
+    "write_guide_outputs": "rocketsim.guide.files",
     "Perturbation": "rocketsim.flight.inputs",
     "run_monte_carlo": "rocketsim.monte.runner",
     "uncertainty_model": "rocketsim.monte.uncertainty",

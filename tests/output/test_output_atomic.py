@@ -1,5 +1,5 @@
-"""Atomic writes (DESIGN §1): a file appears complete or not at all, and no temporary
-file is ever left behind, even when the writer fails half way."""
+"""Atomic writes: a file appears complete or not at all, and no temporary file is ever
+left behind, even when the writer fails half way."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import stat
 import pytest
 from matplotlib.figure import Figure
 
-from rocketsim.atomic import atomic_open, atomic_write_bytes, atomic_write_text
+from rocketsim.atomic import atomic_create_text, atomic_open, atomic_write_bytes, atomic_write_text
 from rocketsim.output.figure_file import save_figure
 
 
@@ -93,3 +93,27 @@ def test_save_figure_that_fails_to_render_writes_nothing(tmp_path):
     with pytest.raises(ValueError):
         save_figure(fig, tmp_path / "f.png", fmt="not-a-format")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_create_writes_a_new_file_whole(tmp_path):
+    atomic_create_text(tmp_path / "m.toml", "a = 1\n")
+    assert (tmp_path / "m.toml").read_text(encoding="utf-8") == "a = 1\n"
+    assert stat.S_IMODE((tmp_path / "m.toml").stat().st_mode) == 0o644
+    assert [p.name for p in tmp_path.iterdir()] == ["m.toml"]
+
+
+@pytest.mark.parametrize("hard_links", [True, False])
+def test_create_never_writes_over_a_file(tmp_path, monkeypatch, hard_links):
+    """Also where the file system has no hard links (the fallback checks, then renames)."""
+    if not hard_links:
+        def no_link(src, dst):
+            raise PermissionError(1, "Operation not permitted")
+
+        monkeypatch.setattr(os, "link", no_link)
+    (tmp_path / "m.toml").write_text("mine\n", encoding="utf-8")
+    with pytest.raises(FileExistsError):
+        atomic_create_text(tmp_path / "m.toml", "theirs\n")
+    assert (tmp_path / "m.toml").read_text(encoding="utf-8") == "mine\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["m.toml"]
+    atomic_create_text(tmp_path / "new.toml", "b = 2\n")  # a new name still works
+    assert (tmp_path / "new.toml").read_text(encoding="utf-8") == "b = 2\n"
