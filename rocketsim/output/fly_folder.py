@@ -19,7 +19,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from rocketsim.flight.summary import flight_summary
+from rocketsim.flight import summary as summaries  # flight_summary looked up when called (a test may replace it)
 from rocketsim.output.flight_files import write_flight_outputs
 from rocketsim.output.plot_worker import PlotWorker
 from rocketsim.output.report import render_report, write_report
@@ -46,7 +46,7 @@ def write_fly_outputs(result, mission, folder: str | os.PathLike[str], *, units:
     """
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
-    summary = flight_summary(result)
+    summary = summaries.flight_summary(result)
     if on_summary is not None:
         on_summary(summary)
     extra = run_files("fly", result, summary, mission, out, units=units)
