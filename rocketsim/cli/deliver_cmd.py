@@ -60,16 +60,10 @@ def parse_pair(text: str, option: str) -> tuple[float, float]:
 
 
 def _target_from_latlon(loaded, text: str) -> tuple[float, float]:
-    from rocketsim.flight.geodesy import latlon_to_local
+    from rocketsim.deliver.target import target_from_latlon
 
     lat, lon = parse_pair(text, "--target-latlon")
-    site = loaded.launch.site
-    if site.latitude is None or site.longitude is None:
-        raise InputError.single(loaded.source_label, "launch.site",
-                                "--target-latlon needs the site's latitude and longitude, which the mission does not give")
-    if not -90.0 <= lat <= 90.0:
-        raise InputError.single("command line", "--target-latlon", f"latitude must lie in [-90, 90] degrees, got {lat:g}")
-    return latlon_to_local(lat, lon, site.latitude, site.longitude, site.altitude)
+    return target_from_latlon(loaded, lat, lon)
 
 
 def _line(n: int, it) -> str:
