@@ -3,18 +3,17 @@
 (the upper stage of a staged mission) on a target (manual §3.6–3.7).
 
 Each flight of the search is printed as it finishes; the final setting's flight is
-written into ``out/<stem>-deliver/`` (or ``-o DIR``; claimed before the first flight) like
-``rocketsim fly`` does, with ``declination_deg``, ``bearing_deg``,
-``iterations`` and ``miss_distance_m`` added to ``summary.json`` and the target marked on
-``trajectory.png``. A target that cannot be reached exits 4 with the closest landing found.
+written into ``out/<stem>-deliver/`` (or ``-o DIR``; claimed before the first flight) by
+:func:`rocketsim.deliver.files.write_deliver_outputs`: like ``rocketsim fly``'s, with
+``declination_deg``, ``bearing_deg``, ``iterations`` and ``miss_distance_m`` added to
+``summary.json`` and the target marked on ``trajectory.png``. A target that cannot be reached exits 4 with the closest landing found.
 """
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
-from typing import Any, Optional
+from typing import Optional
 
 import typer
 from rich.table import Table
@@ -61,16 +60,10 @@ def parse_pair(text: str, option: str) -> tuple[float, float]:
 
 
 def _target_from_latlon(loaded, text: str) -> tuple[float, float]:
-    from rocketsim.flight.geodesy import latlon_to_local
+    from rocketsim.deliver.target import target_from_latlon
 
     lat, lon = parse_pair(text, "--target-latlon")
-    site = loaded.launch.site
-    if site.latitude is None or site.longitude is None:
-        raise InputError.single(loaded.source_label, "launch.site",
-                                "--target-latlon needs the site's latitude and longitude, which the mission does not give")
-    if not -90.0 <= lat <= 90.0:
-        raise InputError.single("command line", "--target-latlon", f"latitude must lie in [-90, 90] degrees, got {lat:g}")
-    return latlon_to_local(lat, lon, site.latitude, site.longitude, site.altitude)
+    return target_from_latlon(loaded, lat, lon)
 
 
 def _line(n: int, it) -> str:
@@ -93,27 +86,6 @@ def history_table(history, target: tuple[float, float], title: str) -> Table:
                       f"{it.miss:.1f}" if landed else "did not land")
     table.caption = f"target ({target[0]:.1f}, {target[1]:.1f}) m east, north of the pad"
     return table
-
-
-def delivery_keys(result) -> dict[str, Any]:
-    """The keys delivery adds to ``summary.json`` (DESIGN §3)."""
-    return {
-        "declination_deg": round(result.declination_deg, 4),
-        "bearing_deg": round(result.bearing_deg, 4),
-        "iterations": result.iterations,
-        "miss_distance_m": round(result.miss_distance_m, 3),
-    }
-
-
-def write_delivery_files(result, folder: Path, target: tuple[float, float]) -> list[Path]:
-    """Write the final flight's files (like ``fly``) with the delivery keys in summary.json;
-    returns the paths written, summary.json last."""
-    from rocketsim.output.flight_files import write_flight_outputs
-
-    extra = {**delivery_keys(result), "target": {"x_m": round(target[0], 3), "y_m": round(target[1], 3)}}
-    written = write_flight_outputs(result.flight, folder, target=target, summary_extra=extra)
-    summary = Path(folder) / "summary.json"
-    return [p for p in written if Path(p) != summary] + [summary]
 
 
 def deliver(
@@ -141,7 +113,7 @@ def deliver(
         raise fail(EXIT_INPUT, "command line: give the target with exactly one of --target X,Y or --target-latlon LAT,LON")
     folder_path = output_dir(mission, out, "deliver")
     with guarded(folder_path):
-        from rocketsim.output.run_files import run_files, run_jobs
+        from rocketsim.deliver.files import write_deliver_outputs
         from rocketsim.output.units import check_units
 
         units = check_units(units)
@@ -172,12 +144,8 @@ def deliver(
             except DeliveryError as exc:
                 say.table(history_table(flights, goal, f"{loaded.name}: not delivered"))
                 raise fail(EXIT_DELIVERY, f"delivery failed: {exc}") from None
-            written = write_delivery_files(result, folder.path, goal)
-            summary = json.loads(written[-1].read_text(encoding="utf-8"))
-            # flight.png of the final setting's flight, then report.html (issue 16).
-            extra = run_files("deliver", result.flight, summary, loaded, folder.path, units=units)
-            run_jobs(extra.figures, extra.report)
-            folder.record([*written, *extra.paths])
+            summary, written = write_deliver_outputs(result, loaded, folder.path, goal, units=units)
+            folder.record(written)
     for line in warning_lines(summary.get("warnings", ())):
         say.warn(line)
     say.json(summary)
