@@ -12,7 +12,6 @@ class EventKind(str, Enum):
     """The events a flight records, in the order they usually happen. A flight that
     stops early is not an event: its leg carries the cause (``Leg.abort``)."""
 
-    IGNITION = "ignition"
     RAIL_EXIT = "rail_exit"
     BURNOUT = "burnout"
     SEPARATION = "separation"

@@ -1,8 +1,8 @@
 """``fly(mission) -> FlightResult``: the toolbox's ``rocketflight`` (manual §3.1) as a function.
 
 Builds the configurations and the atmosphere from the mission, flies them, and returns an
-immutable result; nothing is printed or written. Staged missions go through
-:mod:`rocketsim.flight.staged`.
+immutable result; nothing is printed or written. Every mission, one stage or many, flies
+through the stage loop of :mod:`rocketsim.flight.staged`.
 """
 
 from __future__ import annotations
@@ -15,9 +15,11 @@ from rocketsim.mission.atmosphere import build_atmosphere
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.flight.frames import launch_quaternion, rail_direction
 from rocketsim.flight.inputs import NOMINAL, Perturbation
-from rocketsim.flight.legs import Leg, fly_leg, initial_state
+from rocketsim.flight.legs import Leg, LegSettings
+from rocketsim.flight.staged import fly_stages
 from rocketsim.values.mission import Mission, Site
-from rocketsim.rocket.configuration import Configuration, single_stage_configuration
+from rocketsim.rocket.configuration import Configuration
+from rocketsim.rocket.staging import leg_names, stack_name, staged_configurations
 from rocketsim.warning import FlightWarning
 
 
@@ -102,14 +104,8 @@ def prepare(mission: Mission, atmosphere: AtmosphereTable | None = None) -> Prep
     """Build every configuration's tables and the atmosphere of ``mission`` (pure);
     ``atmosphere``, when given, is used instead of building the mission's own (a caller
     preparing the same mission with many motors builds it once)."""
-    stacks: dict[int, str] = {}
-    if mission.is_staged:
-        from rocketsim.rocket.staging import stack_name, staged_configurations
-
-        configs = dict(staged_configurations(mission))
-        stacks = {k: stack_name(mission, k) for k in range(1, len(mission.stages))}
-    else:
-        configs = {"main": single_stage_configuration(mission)}
+    configs = staged_configurations(mission)
+    stacks = {k: stack_name(mission, k) for k in range(1, len(mission.stages))}
     return PreparedMission(mission, configs, atmosphere if atmosphere is not None else mission_atmosphere(mission), stacks)
 
 
@@ -140,26 +136,12 @@ def fly(
     launch = mission.launch
     dec = launch.declination if declination_deg is None else declination_deg
     bea = launch.bearing if bearing_deg is None else bearing_deg
-    if mission.is_staged:
-        from rocketsim.flight.staged import fly_staged
-
-        legs, warnings = fly_staged(prepared, atmosphere, dec, bea, ballistic_failure, perturbation, tolerance)
-        stages = tuple(st.name for st in mission.stages)
-        stacks = tuple(prepared.stack_names[k] for k in sorted(prepared.stack_names, reverse=True))
-    else:
-        config = prepared.configurations["main"]
-        if perturbation.unlit_motors or perturbation.motor_thrust:
-            from rocketsim.rocket.ignition import lit_motors
-
-            config = config.with_motors(lit_motors(mission, {}, [0], perturbation.unlit_motors, None,
-                                                   perturbation.relative_thrust()))
-        leg, warnings = fly_leg(
-            "main", config, atmosphere, launch.site.altitude, 0.0, initial_state(launch_quaternion(dec, bea)),
-            launch.rail_length, rail_direction(dec, bea), ballistic_failure, perturbation, tolerance,
-            0 in perturbation.failed_ejections,
-        )
-        legs = (leg,)
-        stages, stacks = ("main",), ()
+    # One stage is the N = 1 case of the stage loop: no stack, the top stage flies alone.
+    settings = LegSettings(atmosphere, launch.site.altitude, rail_direction(dec, bea), ballistic_failure,
+                           perturbation, tolerance)
+    legs, warnings = fly_stages(prepared, settings, launch_quaternion(dec, bea))
+    stages = leg_names(mission)
+    stacks = tuple(prepared.stack_names[k] for k in sorted(prepared.stack_names, reverse=True))
     result = FlightResult(mission.name, tuple(legs), atmosphere, launch.site, dec, bea, ballistic_failure,
                           (), stages, stacks, mission.path)
     if not safety_checks:

@@ -91,7 +91,7 @@ def coast_apogee_time(path: list[Leg]) -> float | None:
                 and abs(s.t_end - first.time_s) < 1e-9), None)
     if seg is None:
         return apogee.time_s if apogee is not None else None
-    _, events, cause, _ = ascend(leg.name, leg.config, seg.inputs, seg.t_end, seg.y_end, 0.0)
+    _, events, cause, _ = ascend(leg.config, seg.inputs, seg.t_end, seg.y_end, 0.0)
     found = next((e for e in events if e.kind == EventKind.APOGEE), None)
     if cause is not None or found is None:
         return apogee.time_s if apogee is not None else None

@@ -84,7 +84,6 @@ def motor_stops(config: Configuration, t0: float) -> tuple[float, ...]:
 
 
 def ascend(
-    name: str,
     config: Configuration,
     inputs: KernelInputs,
     t0: float,
@@ -194,37 +193,60 @@ def _state_at(segments: list[Segment], t: float) -> tuple[np.ndarray, np.ndarray
     return None
 
 
+@dataclass(frozen=True, eq=False)
+class LegSettings:
+    """What every leg of one flight flies with.
+
+    ``atmosphere`` the air it flies through; ``site_altitude`` the pad's altitude above
+    mean sea level, m (the ground every leg lands on); ``rail_direction`` the unit vector
+    up the rail (world frame: east, north, up); ``ballistic_failure`` no canopy opens
+    (manual §3.5); ``perturbation`` the Monte Carlo run's draws; ``tolerance`` scales the
+    integrator's error tolerances.
+    """
+
+    atmosphere: AtmosphereTable
+    site_altitude: float
+    rail_direction: np.ndarray
+    ballistic_failure: bool = False
+    perturbation: Perturbation = NOMINAL
+    tolerance: float = 1.0
+
+    def kernel_inputs(self, config: Configuration, rail_length: float, y0: np.ndarray) -> KernelInputs:
+        """The kernel's inputs for ``config`` starting at state ``y0`` on a rail of
+        ``rail_length`` m (0: free flight)."""
+        return kernel_inputs(config, self.atmosphere, self.site_altitude, rail_length, self.rail_direction,
+                             self.perturbation, y0[0:3])
+
+
 def fly_leg(
-    name: str,
     config: Configuration,
-    atmosphere: AtmosphereTable,
-    site_altitude: float,
+    settings: LegSettings,
     t0: float,
     y0: np.ndarray,
-    rail_length: float,
-    rail_direction: np.ndarray,
-    ballistic_failure: bool = False,
-    perturbation: Perturbation = NOMINAL,
-    tolerance: float = 1.0,
+    rail_length: float = 0.0,
     ejection_failed: bool = False,
+    name: str | None = None,
 ) -> tuple[Leg, list[FlightWarning]]:
-    """A configuration's whole flight from (t0, y0): ascent then recovery (every device
-    on its trigger, :mod:`rocketsim.flight.recovery`)."""
-    if ballistic_failure:
+    """A configuration's whole flight from flight time ``t0`` (s) and 6-DOF state ``y0``:
+    the rail (``rail_length`` m; 0 for a stage set free in flight), ascent, then recovery
+    (every device on its trigger, :mod:`rocketsim.flight.recovery`; none when
+    ``ejection_failed``). The leg is called ``name``, by default the configuration's."""
+    tolerance = settings.tolerance
+    if settings.ballistic_failure:
         tolerance = min(tolerance, TUMBLING_TOLERANCE)  # a tumbling descent: phases.TUMBLING_TOLERANCE
-    inputs = kernel_inputs(config, atmosphere, site_altitude, rail_length, rail_direction, perturbation, y0[0:3])
-    triggers = [] if ballistic_failure else plan_triggers(config, ejection_failed)
+    inputs = settings.kernel_inputs(config, rail_length, y0)
+    triggers = [] if settings.ballistic_failure else plan_triggers(config, ejection_failed)
     early = [tr for tr in triggers if tr.time_s is not None and not tr.never]
     stop_rows = tuple((ig.EVENT_TIME, tr.time_s, 1) for tr in early if tr.time_s > t0)
-    segments, events, cause, stopped = ascend(name, config, inputs, t0, y0, rail_length, tolerance=tolerance,
+    segments, events, cause, stopped = ascend(config, inputs, t0, y0, rail_length, tolerance=tolerance,
                                               stop_events=stop_rows)
     warnings: list[FlightWarning] = []
     deployments: tuple[Deployment, ...] = ()
     at_apogee = bool(events) and events[-1].kind == EventKind.APOGEE
     if cause is None and (at_apogee or stopped is not None):
         t, y = segments[-1].t_end, segments[-1].y_end
-        result = descend(config, inputs, site_altitude, t, y, triggers, at_apogee, ballistic_failure,
-                         perturbation, tolerance)
+        result = descend(config, inputs, settings.site_altitude, t, y, triggers, at_apogee,
+                         settings.ballistic_failure, settings.perturbation, tolerance)
         segments += result.segments
         events += result.events
         cause = result.cause
@@ -232,4 +254,5 @@ def fly_leg(
         deployments = tuple(result.deployments)
     t_last = segments[-1].t_end if segments else t0
     events = sorted(events + burnout_events(config, t0, t_last, segments), key=lambda e: e.time_s)
-    return Leg(name, config, tuple(segments), tuple(events), cause, deployments), warnings
+    leg_name = config.name if name is None else name
+    return Leg(leg_name, config, tuple(segments), tuple(events), cause, deployments), warnings

@@ -1,10 +1,11 @@
-"""Rockets of any number of stages and boosted darts (manual §3.2, DESIGN §2.2).
+"""Rockets of any number of stages and boosted darts (manual §3.2; docs/mission.md, `[[stages]]`).
 
 The full stack flies off the rail until its bottom stage separates; at that instant the
 state splits (:func:`separate`): the separated stage flies on alone to the ground under
 its own recovery, and the stack above it flies on as a new configuration until its own
 bottom stage separates, and so on, until the top stage flies alone to apogee and down
-(STYLE §14: one loop over separations, nothing special per stage count).
+(one loop over separations, nothing special per stage count; a single-stage rocket is
+the loop with no separation).
 
 A separation happens on its event (``burnout`` + delay, ``time``, ``altitude``); if the
 stack reaches apogee first, the stages separate there, with a warning. Each piece starts
@@ -22,15 +23,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.flight import integrator as ig
 from rocketsim.flight.events import Event, EventKind
-from rocketsim.flight.frames import launch_quaternion, quaternion_to_matrix, rail_direction
-from rocketsim.flight.inputs import NOMINAL, Perturbation, kernel_inputs
-from rocketsim.flight.legs import Leg, ascend, burnout_events, fly_leg, initial_state, mass_at
+from rocketsim.flight.frames import quaternion_to_matrix
+from rocketsim.flight.inputs import Perturbation
+from rocketsim.flight.legs import Leg, LegSettings, ascend, burnout_events, fly_leg, initial_state, mass_at
 from rocketsim.rocket.configuration import Configuration
 from rocketsim.rocket.ignition import lit_motors, stage_burnout
-from rocketsim.rocket.staging import stage_front
+from rocketsim.rocket.staging import leg_names, stage_front
 from rocketsim.warning import FlightWarning
 
 
@@ -76,15 +76,17 @@ def _retimed(config: Configuration, mission, separations: dict[int, float], stag
                                          perturbation.relative_thrust()))
 
 
-def _fly_stack(prepared, k: int, config: Configuration, atmosphere: AtmosphereTable, t0: float, y0: np.ndarray,
-               rail_length: float, direction: np.ndarray, separations: dict[int, float], perturbation: Perturbation,
-               tolerance: float, warnings: list[FlightWarning]) -> tuple[Leg, SeparationPoint | None]:
-    """Fly the stack of stages 0 … k until stage k separates (or it fails)."""
+def _fly_stack(prepared, k: int, config: Configuration, settings: LegSettings, t0: float, y0: np.ndarray,
+               rail_length: float, separations: dict[int, float],
+               warnings: list[FlightWarning]) -> tuple[Leg, SeparationPoint | None]:
+    """Fly the stack of stages 0 … k from flight time ``t0`` (s) and state ``y0`` (on a rail
+    of ``rail_length`` m, 0 once in flight) until stage k separates (or it fails); its
+    warnings are appended to ``warnings``."""
     mission = prepared.mission
-    launch = mission.launch
     sep = mission.stages[k].separation
-    unlit = perturbation.unlit_motors
-    inputs = kernel_inputs(config, atmosphere, launch.site.altitude, rail_length, direction, perturbation, y0[0:3])
+    unlit = settings.perturbation.unlit_motors
+    tolerance = settings.tolerance
+    inputs = settings.kernel_inputs(config, rail_length, y0)
     until, stop_rows = None, ()
     if sep.event == "time":
         until = float(sep.time) + sep.delay
@@ -95,12 +97,12 @@ def _fly_stack(prepared, k: int, config: Configuration, atmosphere: AtmosphereTa
         stop_rows = ((ig.EVENT_ALTITUDE, float(sep.altitude), 1),)
     if until is not None and until <= t0:
         until = t0 + 1e-9  # due already (a burnout before this stack flew)
-    segments, events, cause, stopped = ascend(config.name, config, inputs, t0, y0, rail_length, until=until,
+    segments, events, cause, stopped = ascend(config, inputs, t0, y0, rail_length, until=until,
                                               tolerance=tolerance, stop_events=stop_rows, to_separation=True)
     if cause is None and stopped is not None and sep.delay > 0.0:
         # Climbing through the separation altitude: the stages part ``delay`` s later.
         t_cross, y_cross = segments[-1].t_end, segments[-1].y_end
-        more, more_events, cause, _ = ascend(config.name, config, inputs, t_cross, y_cross, 0.0,
+        more, more_events, cause, _ = ascend(config, inputs, t_cross, y_cross, 0.0,
                                              until=t_cross + sep.delay, tolerance=tolerance, to_separation=True)
         segments += more
         events += more_events
@@ -127,55 +129,46 @@ def _fly_stack(prepared, k: int, config: Configuration, atmosphere: AtmosphereTa
     return Leg(config.name, config, tuple(segments), tuple(events)), SeparationPoint(t, y, planned)
 
 
-def fly_staged(
-    prepared,
-    atmosphere: AtmosphereTable,
-    declination_deg: float,
-    bearing_deg: float,
-    ballistic_failure: bool = False,
-    perturbation: Perturbation = NOMINAL,
-    tolerance: float = 1.0,
-) -> tuple[tuple[Leg, ...], list[FlightWarning]]:
-    """Fly a prepared staged mission. Returns the legs — the stacks from the full one up,
-    then each stage from the top — and the warnings."""
+def fly_stages(prepared, settings: LegSettings, attitude: np.ndarray) -> tuple[tuple[Leg, ...], list[FlightWarning]]:
+    """Fly a prepared mission of any number of stages from the pad, its rocket at rest in
+    the launch ``attitude`` (scalar-first quaternion, body to world). One stage: the loop
+    over separations is empty and the stage flies alone from the rail. Returns the legs —
+    the stacks from the full one up, then each stage from the top — and the warnings."""
     mission = prepared.mission
     configs = prepared.configurations
     n = len(mission.stages)
-    launch = mission.launch
-    site_alt = launch.site.altitude
-    direction = rail_direction(declination_deg, bearing_deg)
+    perturbation = settings.perturbation
+    stage_leg = leg_names(mission)  # k → name of stage k's own leg (its configuration's key)
     warnings: list[FlightWarning] = []
     separations: dict[int, float] = {}
     stack_legs: list[Leg] = []
     stage_legs: dict[int, Leg] = {}
-    t, y = 0.0, initial_state(launch_quaternion(declination_deg, bearing_deg))
-    rail = launch.rail_length
+    t, y = 0.0, initial_state(attitude)
+    rail = mission.launch.rail_length
     names = prepared.stack_names  # k → name of the stack of stages 0 … k
     for k in range(n - 1, 0, -1):
         config = _retimed(configs[names[k]], mission, separations, range(k + 1), perturbation)
-        leg, point = _fly_stack(prepared, k, config, atmosphere, t, y, rail, direction, separations, perturbation,
-                                tolerance, warnings)
+        leg, point = _fly_stack(prepared, k, config, settings, t, y, rail, separations, warnings)
         stack_legs.append(leg)
         if point is None:
             failed = "the stacked rocket failed before separation"
             for j in range(k, -1, -1):
-                st = mission.stages[j]
-                stage_legs[j] = Leg(st.name, configs[st.name], (), (), failed)
+                stage_legs[j] = Leg(stage_leg[j], configs[stage_leg[j]], (), (), failed)
             break
         t, y, rail = point.time_s, point.state, 0.0
         separations[k] = t
-        lower = _retimed(configs[mission.stages[k].name], mission, separations, [k], perturbation,
+        lower = _retimed(configs[stage_leg[k]], mission, separations, [k], perturbation,
                          {k: stage_front(mission, k)})
         y_lower = separate(config, lower, stage_front(mission, k), t, y)
-        stage_legs[k], more = fly_leg(lower.name, lower, atmosphere, site_alt, t, y_lower, 0.0, direction,
-                                      ballistic_failure, perturbation, tolerance, k in perturbation.failed_ejections)
+        stage_legs[k], more = fly_leg(lower, settings, t, y_lower, 0.0, k in perturbation.failed_ejections,
+                                      stage_leg[k])
         warnings += more
-        above = names[k - 1] if k - 1 >= 1 else mission.stages[0].name
+        above = names[k - 1] if k - 1 >= 1 else stage_leg[0]
         next_config = _retimed(configs[above], mission, separations, range(k), perturbation)
         y = separate(config, next_config, 0.0, t, y)
     else:
-        top = _retimed(configs[mission.stages[0].name], mission, separations, [0], perturbation)
-        stage_legs[0], more = fly_leg(top.name, top, atmosphere, site_alt, t, y, 0.0, direction,
-                                      ballistic_failure, perturbation, tolerance, 0 in perturbation.failed_ejections)
+        # The top stage alone (a single-stage rocket: from the rail, the loop above empty).
+        top = _retimed(configs[stage_leg[0]], mission, separations, [0], perturbation)
+        stage_legs[0], more = fly_leg(top, settings, t, y, rail, 0 in perturbation.failed_ejections, stage_leg[0])
         warnings += more
     return tuple(stack_legs) + tuple(stage_legs[j] for j in range(n)), warnings

@@ -23,6 +23,7 @@ from rocketsim.values.mission import DEFAULT_FINISH_M, AeroOverrides, MassOverri
 from rocketsim.body import geometry
 from rocketsim.values import parts as p
 from rocketsim.values.motor import Ignition, MotorMount
+from rocketsim.values.stage_roles import numbered_stage_name, unnamed_stage_names
 
 #: An ejection charge that never fires (a plugged motor), s.
 PLUGGED = float("inf")
@@ -178,12 +179,12 @@ def stage_names(m: s.MissionSchema) -> tuple[list[str], bool]:
     for two stages (the toolbox's names) and ``stage1``, ``stage2``, … otherwise.
     """
     if m.rocket is not None:
-        return ["main"], False
+        return unnamed_stage_names(1), False
     stages = m.stages or []
     unnamed = all(not st.name for st in stages)
     if unnamed and len(stages) == 2:
-        return ["upper", "booster"], True
-    return [st.name or f"stage{i + 1}" for i, st in enumerate(stages)], unnamed
+        return unnamed_stage_names(2), True
+    return [st.name or numbered_stage_name(i) for i, st in enumerate(stages)], unnamed
 
 
 def _separation(st: s.StageSchema) -> Separation | None:

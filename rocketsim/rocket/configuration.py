@@ -6,8 +6,9 @@ configuration), the time table (INTAB1), the drag table (INTAB2), Barrowman CNa/
 (INTAB3), reference length and area, and its recovery. Each is a pure function of the
 stage data; :func:`build_configuration` is the only place they are put together, and
 :meth:`Configuration.with_motors` re-times the motors of a built one (a separation whose
-time is only known in flight) without rebuilding its aerodynamics. Staged missions derive
-their configurations in :mod:`rocketsim.rocket.staging`.
+time is only known in flight) without rebuilding its aerodynamics. A mission's
+configurations (one stage, or every stack and stage) are derived in
+:mod:`rocketsim.rocket.staging`.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import numpy as np
 from rocketsim.aero.barrowman import BarrowmanResult, barrowman
 from rocketsim.aero.buildup.tables import AeroTables
 from rocketsim.aero.datcom import DragTable, drag_table
-from rocketsim.values.mission import AeroOverrides, MassOverrides, Mission, Recovery
+from rocketsim.values.mission import AeroOverrides, MassOverrides, Recovery
 from rocketsim.body import geometry
 from rocketsim.body.mass import MassProperties, airframe_mass_properties
 from rocketsim.values.mission import DEFAULT_FINISH_M
@@ -57,11 +58,6 @@ class Configuration:
     def ignition_time(self) -> float:
         """Flight time (s) of the time table's first row (its earliest motor ignition)."""
         return self.timetable.start_s
-
-    @property
-    def mount(self) -> MotorMount | None:
-        """The first motor mount (None without motors)."""
-        return self.motors[0].mount if self.motors else None
 
     @property
     def mounts(self) -> tuple[MotorMount, ...]:
@@ -239,19 +235,3 @@ def build_configuration(
         aero_tables=tables,
     )
 
-
-def single_stage_configuration(mission: Mission) -> Configuration:
-    """The configuration of a single-stage mission, its motors lit as their ignition
-    events say (launch, time, or an air-start at the burnout of the launch motors)."""
-    from rocketsim.rocket.ignition import lit_motors
-
-    stage = mission.stages[0]
-    lit = lit_motors(mission, {}, [0])
-    if stage.pods:
-        from rocketsim.body.pods import pod_bodies, with_pods
-
-        m = with_pods(airframe_mass_properties(stage.parts, stage.overrides), stage.pods)
-        return build_configuration(stage.name, stage.parts, lit, stage.aero, MassOverrides(m.mass, m.cg, m.ixx, m.izz),
-                                   stage.recovery, finish=stage.finish, side_boosters=pod_bodies(stage.pods))
-    return build_configuration(stage.name, stage.parts, lit, stage.aero, stage.overrides, stage.recovery,
-                               finish=stage.finish)

@@ -28,7 +28,7 @@ from rocketsim.aero.buildup import AeroTables, aero_tables, nozzles_from_mounts
 from rocketsim.aero.compressibility import compressibility_factor
 from rocketsim.atmosphere.isa import dynamic_viscosity, isa, speed_of_sound
 from rocketsim.values.mission import Mission
-from rocketsim.rocket.configuration import Configuration, single_stage_configuration
+from rocketsim.rocket.configuration import Configuration
 from rocketsim.rocket.flown_states import (SAME_TIME_S, FlightSpan, assumed_plan, burnout_time, flown_states,
                                            mission_spans, state_keys)
 from rocketsim.body.mass import part_inertia
@@ -61,9 +61,7 @@ def buildup_tables(config: Configuration) -> AeroTables:
     if isinstance(own, AeroTables):
         return own
     finish = getattr(config, "finish", None)
-    mounts = getattr(config, "mounts", None)
-    if mounts is None:
-        mounts = (config.mount,) if config.mount is not None else ()
+    mounts = config.mounts
     kwargs = {} if finish is None else {"finish_m": float(finish)}
     return aero_tables(config.parts, nozzles=nozzles_from_mounts(mounts), **kwargs)
 
@@ -183,9 +181,7 @@ def configuration_report(config: Configuration, span: FlightSpan | None = None) 
         ],
         "parts": part_rows(config),
     }
-    mounts = getattr(config, "mounts", None)
-    if mounts is None:
-        mounts = (config.mount,) if config.mount is not None else ()
+    mounts = config.mounts
     if mounts:
         report["motors"] = [_motor_entry(m) for m in mounts]
         report["motor"] = report["motors"][0]
@@ -256,11 +252,9 @@ def mission_configurations(mission: Mission) -> list[Configuration]:
     """Every configuration that flies (the stack first for staged missions), its motors
     timed by the separations known before flight (one known only in flight assumed as
     :func:`rocketsim.rocket.flown_states.assumed_plan` says)."""
-    if mission.is_staged:
-        from rocketsim.rocket.staging import staged_configurations
+    from rocketsim.rocket.staging import staged_configurations
 
-        return list(staged_configurations(mission, assumed_plan(mission)[0]).values())
-    return [single_stage_configuration(mission)]
+    return list(staged_configurations(mission, assumed_plan(mission)[0]).values())
 
 
 def configuration_spans(mission: Mission) -> list[FlightSpan | None]:

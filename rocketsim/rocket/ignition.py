@@ -84,16 +84,6 @@ class _Resolver:
         return _burnout(self._times(k, keep=lambda mount: mount.ignition.event != "burnout"))
 
 
-def stage_ignitions(mission: Mission, separations: dict[int, float], k: int,
-                    unlit: Collection[MotorKey] = ()) -> list[tuple[MotorMount, float]]:
-    """(mount, ignition flight time) of each mount of stage k (inf: not lit, or not yet known).
-
-    A cluster whose members fail individually is expanded by :func:`motor_ignitions`.
-    """
-    r = _Resolver(mission, separations, unlit)
-    return [(mount, r.ignition(k, i)) for i, mount in enumerate(mission.stages[k].motors)]
-
-
 def motor_ignitions(mission: Mission, separations: dict[int, float], stages: range | list[int],
                     unlit: Collection[MotorKey] = ()) -> list[tuple[MotorKey, MotorMount, float]]:
     """Every individual motor of the given stages with its ignition flight time."""

@@ -2,7 +2,8 @@
 
 From ``[[stages]]`` (top first, indices 0 … N − 1; positions from the nose tip of the
 stacked rocket) one function builds every configuration that flies
-(STYLE §14: the stack above a separation, applied repeatedly, not named cases):
+(the stack above a separation, applied repeatedly, not named cases; a single-stage
+mission is the case of one stage and no stack):
 
 * the **stack** of stages 0 … k (k ≥ 1), flown until stage k separates: every part of
   those stages; an upper stage's skin that a lower stage's body covers (a dart's boattail
@@ -25,34 +26,26 @@ radius, :func:`side_booster_mass`) and, in the build-up, their own aerodynamics 
 body, not body geometry; once separated the set flies on as one body (its ``count``
 boosters together, the CG on the axis).
 
-Names: an unnamed two-stage mission keeps the toolbox's ``combined``, ``upper`` and
-``booster``; otherwise a stack is called by its stages' names joined with ``+``
-(``sustainer+booster``) and each stage by its own name.
+Names (:mod:`rocketsim.values.stage_roles`): an unnamed two-stage mission keeps the
+toolbox's ``combined``, ``upper`` and ``booster``; otherwise a stack is called by its
+stages' names joined with ``+`` (``sustainer+booster``) and each stage by its own name; a
+single stage's leg is ``main``.
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
 
+from rocketsim.values import stage_roles
 from rocketsim.values.mission import AeroOverrides, MassOverrides, Mission, Recovery
 from rocketsim.body import geometry
 from rocketsim.rocket.configuration import Configuration, build_configuration
 from rocketsim.rocket.ignition import lit_motors, separation_plan
-from rocketsim.body.mass import MassProperties, airframe_mass_properties, part_inertia
-from rocketsim.values.motor import MotorMount
-from rocketsim.values.parts import Cylinder, FinSet, Parachute, Part, PointMass, Streamer
+from rocketsim.body.mass import MassProperties, airframe_mass_properties
+from rocketsim.values.parts import FinSet, Parachute, Part, PointMass, Streamer
 from rocketsim.body.pods import combine_mass, pod_bodies, set_mass, with_pods
 
 _COVER_TOLERANCE_M = 1e-6
-
-
-def motor_as_cylinder(mount: MotorMount, loaded: bool) -> Cylinder:
-    """The motor of ``mount`` as an inert solid cylinder (loaded or burnt-out mass)."""
-    motor = mount.motor
-    mass = motor.loaded_mass_kg if loaded else motor.dry_mass_kg
-    label = "loaded" if loaded else "burnt-out"
-    return Cylinder(motor.length_m, motor.diameter_m, mass, mount.position, surface=False,
-                    name=f"{motor.code} motor ({label}, inert)")
 
 
 def _covered(part: Part, front: float, end: float) -> bool:
@@ -87,11 +80,6 @@ def _as_overrides(props: MassProperties) -> MassOverrides:
     return MassOverrides(props.mass, props.cg, props.ixx, props.izz)
 
 
-def _cylinder_mass(cylinder: Cylinder) -> MassProperties:
-    item = part_inertia(cylinder, (cylinder,))
-    return MassProperties(item.mass, item.cg, item.i_pitch, item.i_roll)
-
-
 def side_booster_mass(stage) -> MassProperties:
     """The mass properties of a set of side boosters (:func:`rocketsim.body.pods.set_mass`)."""
     return set_mass(stage.parts, stage.overrides, stage.count, stage.radial_position)
@@ -109,10 +97,14 @@ def stage_front(mission: Mission, k: int) -> float:
 
 
 def stack_name(mission: Mission, k: int) -> str:
-    """Name of the stack of stages 0 … k (see the module docstring)."""
-    if mission.unnamed_stages and len(mission.stages) == 2 and k == 1:
-        return "combined"
-    return "+".join(st.name for st in mission.stages[: k + 1])
+    """Name of the stack of stages 0 … k (:func:`rocketsim.values.stage_roles.stack_name`)."""
+    return stage_roles.stack_name([st.name for st in mission.stages], k, mission.unnamed_stages)
+
+
+def leg_names(mission: Mission) -> tuple[str, ...]:
+    """The name of each stage's own leg (and configuration key), top first
+    (:func:`rocketsim.values.stage_roles.leg_names`: ``main`` for a single stage)."""
+    return stage_roles.leg_names([st.name for st in mission.stages])
 
 
 def stack_configuration(mission: Mission, k: int, separations: dict[int, float], unlit=()) -> Configuration:
@@ -139,8 +131,14 @@ def stack_configuration(mission: Mission, k: int, separations: dict[int, float],
     )
 
 
-def stage_configuration(mission: Mission, k: int, separations: dict[int, float], unlit=()) -> Configuration:
-    """Stage k flying alone, re-referenced to its own front (the top stage keeps 0)."""
+def stage_configuration(mission: Mission, k: int, separations: dict[int, float] | None = None,
+                        unlit=()) -> Configuration:
+    """Stage k flying alone, re-referenced to its own front (the top stage keeps 0); its
+    motors timed by ``separations`` (default: those known before flight,
+    :func:`~rocketsim.rocket.ignition.separation_plan`). ``stage_configuration(mission, 0)``
+    of a single-stage mission is its rocket, motors lit as their ignition events say."""
+    if separations is None:
+        separations = separation_plan(mission)
     stage = mission.stages[k]
     front = stage_front(mission, k)
     overrides = stage.overrides
@@ -162,17 +160,13 @@ def stage_configuration(mission: Mission, k: int, separations: dict[int, float],
 
 
 def staged_configurations(mission: Mission, separations: dict[int, float] | None = None) -> dict[str, Configuration]:
-    """Every configuration of a staged mission by name: the stacks, bottom-most first, then
-    each stage top first (``combined``, ``upper``, ``booster`` for an unnamed two-stage
-    rocket). Motors are timed by ``separations`` (default: the separations known before
+    """Every configuration of a mission by name: the stacks, bottom-most first, then each
+    stage top first (``combined``, ``upper``, ``booster`` for an unnamed two-stage rocket;
+    a single-stage mission's one stage, no stack). Motors are timed by ``separations`` (default: the separations known before
     flight, :func:`~rocketsim.rocket.ignition.separation_plan`)."""
     plan = separation_plan(mission) if separations is None else separations
     n = len(mission.stages)
     configs = {stack_name(mission, k): stack_configuration(mission, k, plan) for k in range(n - 1, 0, -1)}
-    configs.update({mission.stages[k].name: stage_configuration(mission, k, plan) for k in range(n)})
+    configs.update({leg: stage_configuration(mission, k, plan) for k, leg in enumerate(leg_names(mission))})
     return configs
 
-
-def booster_front(mission: Mission) -> float:
-    """Distance from the stacked nose tip to the second stage's front, m (two-stage rockets)."""
-    return stage_front(mission, 1)

@@ -163,11 +163,6 @@ class Stage:
         """True for a set of side (parallel) boosters beside the stack."""
         return self.radial_position > 0.0
 
-    @property
-    def motor(self) -> MotorMount | None:
-        """The stage's first motor mount (None without motors)."""
-        return self.motors[0] if self.motors else None
-
 
 @dataclass(frozen=True)
 class Staging:

@@ -89,7 +89,7 @@ def test_thrust_to_weight_and_headline_rows() -> None:
     result = fly(parse_mission(CLV2, "m.toml", REPO / "missions"))
     summary = flight_summary(result)
     config = result.legs[0].config
-    motor = config.mount.motor
+    motor = config.mounts[0].motor
     # Initial thrust (ThrustCurve.org: the mean thrust over the first 0.5 s) by a fine
     # trapezoid of the curve, over the lift-off weight m0·g0.
     t = np.linspace(0.0, 0.5, 200001)

@@ -144,7 +144,7 @@ def test_the_optimum_delay_is_the_coast_to_apogee() -> None:
     late = fly(parse_mission(MODEL_ROCKET.replace("delay = 5.0", "delay = 7.0"), "m.toml", REPO))
     summary = flight_summary(late)
     (motor,) = summary["motors"]
-    c6 = late.legs[0].config.mount.motor
+    c6 = late.legs[0].config.mounts[0].motor
     # Burnout to apogee: the apogee time less the motor's burn time (lit at 0 s).
     assert motor["optimum_delay_s"] == pytest.approx(summary["apogee"]["time_s"] - c6.burn_time_s, abs=0.01)
     assert motor == {"designation": "Estes C6", "stage": "main", "count": 1, "delay_s": 7.0,

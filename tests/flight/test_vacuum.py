@@ -23,7 +23,7 @@ from rocketsim.flight.frames import launch_quaternion, quaternion_to_matrix, rai
 from rocketsim.flight.inputs import kernel_inputs, vacuum_like
 from rocketsim.flight.legs import initial_state
 from rocketsim.flight.phases import rigid_body
-from rocketsim.rocket.configuration import single_stage_configuration
+from rocketsim.rocket.staging import stage_configuration
 
 DECLINATION, BEARING = 30.0, 60.0
 
@@ -39,7 +39,7 @@ def specific_energy(y: np.ndarray, mass: float) -> np.ndarray:
 def vacuum_arc(make_mission):
     """A powered then coasting flight in vacuum, off the vertical, to the top of its arc."""
     mission = make_mission(rail_length=0.0, declination=DECLINATION, bearing=BEARING)
-    config = single_stage_configuration(mission)
+    config = stage_configuration(mission, 0)
     inputs = vacuum_like(kernel_inputs(config, isa_table(), 0.0, 0.0, rail_direction(DECLINATION, BEARING)))
     y0 = initial_state(launch_quaternion(DECLINATION, BEARING))
     y0[2] = 10.0  # start 10 m up: with no rail or pad, the rocket sags until T > m g

@@ -69,7 +69,7 @@ def test_each_row_equals_fly_of_the_mission_written_with_that_motor(three, tmp_p
         path.write_text(written, encoding="utf-8")
         result = fly(prepare(load_mission(path)))  # the normal path: TOML → loader → prepare → fly
         leg = result.legs[0]
-        assert leg.config.mount.motor.code == row.code
+        assert leg.config.mounts[0].motor.code == row.code
         assert row.apogee_m == pytest.approx(float(leg.event(EventKind.APOGEE).position[2]), abs=1e-9)
         rail = leg.event(EventKind.RAIL_EXIT)
         assert row.rail_exit_speed_mps == pytest.approx(float(np.linalg.norm(rail.velocity)), abs=1e-9)

@@ -176,7 +176,7 @@ def test_unmutated_base_round_trips():
     """Sanity: the dump of the untouched file loads, so mutations are what fail."""
     mission = parse_mission(tomli_w.dumps(BASE), source="fuzz.toml", base_dir=REPO / "missions")
     assert isinstance(mission, Mission)
-    assert math.isclose(mission.stages[0].motor.position, 1.548)
+    assert math.isclose(mission.stages[0].motors[0].position, 1.548)
 
 
 def test_key_with_newline_stays_on_one_line():

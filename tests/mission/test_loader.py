@@ -52,14 +52,14 @@ def test_shipped_mission_loads(path):
         assert stage.parts
     if path.stem in ("camdart", "blackstreak"):
         assert mission.is_staged and len(mission.stages) == 2 and mission.staging is not None
-        assert mission.stages[-1].motor is not None, "the booster carries a motor"
+        assert mission.stages[-1].motors, "the booster carries a motor"
 
 
 def test_clv2s1_k660_facts():
     m = load_mission(REPO / "missions" / "clv2s1_k660.toml")
     assert not m.is_staged and len(m.stages) == 1
     stage = m.stages[0]
-    mount = stage.motor
+    mount = stage.motors[0]
     assert mount.motor.code.upper().endswith("K660")
     assert mount.position == pytest.approx(1.548)
     assert mount.motor.length_m == pytest.approx(0.572)
@@ -111,8 +111,8 @@ def test_relative_paths_resolve_against_the_mission_folder(tmp_path, monkeypatch
     path, elsewhere = _launch_folder(tmp_path)
     monkeypatch.chdir(elsewhere)
     mission = load_mission(path)  # absolute path to the mission, cwd somewhere else
-    assert mission.stages[0].motor.motor.code == "Z321"
-    assert mission.stages[0].motor.motor.length_m == pytest.approx(0.4)
+    assert mission.stages[0].motors[0].motor.code == "Z321"
+    assert mission.stages[0].motors[0].motor.length_m == pytest.approx(0.4)
     assert mission.atmosphere.file.resolve() == (path.parent / "air" / "today.csv").resolve()
     assert mission.atmosphere.file.is_file()
 
@@ -121,7 +121,7 @@ def test_relative_mission_path_from_another_cwd(tmp_path, monkeypatch):
     path, _ = _launch_folder(tmp_path)
     monkeypatch.chdir(tmp_path)
     mission = load_mission(Path("launch") / "mission.toml")
-    assert mission.stages[0].motor.motor.code == "Z321"
+    assert mission.stages[0].motors[0].motor.code == "Z321"
     assert mission.atmosphere.file.resolve() == (path.parent / "air" / "today.csv").resolve()
 
 
@@ -142,7 +142,7 @@ def test_relative_motor_file_not_found_beside_cwd(tmp_path, monkeypatch):
 def test_parse_mission_base_dir(tmp_path):
     (tmp_path / "z321.eng").write_text(ENG)
     m = parse_mission(mission_text(motor='motor = { file = "z321.eng", position = 1.2 }'), "x.toml", base_dir=tmp_path)
-    assert m.stages[0].motor.motor.code == "Z321"
+    assert m.stages[0].motors[0].motor.code == "Z321"
 
 
 # --- parachute roles, massless parts ------------------------------------------------------------
@@ -273,7 +273,7 @@ def test_wrong_toml_types_are_rejected(old, new, where):
 def test_mission_files_in_utf16_with_a_bom_load_and_latin1_is_one_line(tmp_path):
     text = (REPO / "missions" / "clv2s1_k660.toml").read_text()
     (tmp_path / "u16.toml").write_bytes(b"\xff\xfe" + text.encode("utf-16-le"))
-    assert load_mission(tmp_path / "u16.toml").stages[0].motor.motor.code.endswith("K660")
+    assert load_mission(tmp_path / "u16.toml").stages[0].motors[0].motor.code.endswith("K660")
     (tmp_path / "latin.toml").write_bytes((text + '\n# café\n').encode("latin-1"))
     with pytest.raises(InputError) as info:
         load_mission(tmp_path / "latin.toml")

@@ -62,7 +62,7 @@ def test_missions_find_motors_by_packet_name(name: str, code: str, diameter_mm: 
     library = find_motor(name)
     assert (library.code, round(library.diameter_m * 1000)) == (code, diameter_mm)
     mission = parse_mission(mission_text(name, library.diameter_m, library.length_m), "m.toml", tmp_path)
-    motor = mission.stages[0].motor.motor
+    motor = mission.stages[0].motors[0].motor
     assert (motor.code, motor.manufacturer) == (library.code, library.manufacturer)
     for attr in ("time_s", "thrust_n", "mass_kg"):
         np.testing.assert_array_equal(getattr(motor, attr), getattr(library, attr))
@@ -91,7 +91,7 @@ def test_estes_c6_model_rocket_flies_below_its_vacuum_bound(tmp_path: Path) -> N
     from rocketsim import flight_summary, fly
 
     mission = parse_mission(mission_text("Estes C6", 0.018, 0.07), "c6.toml", tmp_path)
-    motor = mission.stages[0].motor.motor
+    motor = mission.stages[0].motors[0].motor
     airframe = sum(p.mass for p in mission.stages[0].parts)
     burnout = airframe + motor.dry_mass_kg
     # No drag, no gravity loss during the burn, all propellant burnt at once at the pad: the

@@ -87,7 +87,7 @@ def test_any_accepted_mission_flies_or_fails_cleanly(text: str, ballistic: bool)
     assert ground is not None and abs(ground.position[2]) < 1e-6
     apogee = leg.event(EventKind.APOGEE)
     if apogee is not None:
-        motor = mission.stages[0].motor.motor
+        motor = mission.stages[0].motors[0].motor
         m_dry = leg.config.burnout_mass
         vacuum = (motor.total_impulse_ns / m_dry) ** 2 / (2 * 9.80665)
         assert apogee.position[2] <= vacuum * (1 + 1e-6) + 10.0

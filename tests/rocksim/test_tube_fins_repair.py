@@ -64,10 +64,10 @@ def test_repaired_design_weighs_what_rocksim_flew(rocksim_dir: Path, tmp_path: P
     # (the library's Estes C6 is 23.1 g), so 10 % covers the motor and the tube fins' wall
     # (Rocksim's own run implies about 4 g of tube fins; the repair gives 13.5 g). As stored
     # (solid rods) the rocket weighs 339 g, +127 %.
-    from rocketsim.rocket.configuration import single_stage_configuration
+    from rocketsim.rocket.staging import stage_configuration
 
     _, mission = _mission(rocksim_dir / "TubeFins1.rkt", tmp_path)
-    assert single_stage_configuration(mission).liftoff_mass == pytest.approx(ROCKSIM_MASS0_KG, rel=0.10)
+    assert stage_configuration(mission, 0).liftoff_mass == pytest.approx(ROCKSIM_MASS0_KG, rel=0.10)
 
 
 def test_repaired_design_has_its_cp_behind_the_nose(rocksim_dir: Path, tmp_path: Path) -> None:

@@ -22,8 +22,7 @@ from rocketsim.flight.inputs import kernel_inputs
 from rocketsim.flight.legs import ascend, initial_state, mass_at
 from rocketsim.flight.staged import separate
 from rocketsim.mission.loader import load_mission, parse_mission
-from rocketsim.rocket.configuration import single_stage_configuration
-from rocketsim.rocket.staging import booster_front, stack_name, staged_configurations
+from rocketsim.rocket.staging import stack_name, stage_configuration, stage_front, staged_configurations
 
 REPO = Path(__file__).resolve().parents[2]
 STAGED = ["camdart.toml", "blackstreak.toml"]
@@ -43,7 +42,7 @@ def test_configuration_masses_add_up(name: str) -> None:
     assert combined.burnout_mass == pytest.approx(upper.liftoff_mass + booster.burnout_mass, rel=1e-12)
     # Hand sum from the mission file: every part mass, both motors loaded at lift-off.
     parts = sum(q.mass for st in mission.stages for q in st.parts)
-    motors = sum(st.motor.motor.loaded_mass_kg for st in mission.stages if st.motor)
+    motors = sum(st.motors[0].motor.loaded_mass_kg for st in mission.stages if st.motors)
     assert combined.liftoff_mass == pytest.approx(parts + motors, rel=1e-12)
     # The booster's own frame starts at its front.
     assert min(q.position for q in booster.parts) == pytest.approx(0.0, abs=1e-12)
@@ -61,7 +60,7 @@ def test_momentum_continuous_across_separation(name: str) -> None:
     configs = {n: result.leg(n).config for n in (stack, upper, booster)}  # as flown (motors timed)
     states = {
         upper: separate(configs[stack], configs[upper], 0.0, t_sep, y),
-        booster: separate(configs[stack], configs[booster], booster_front(mission), t_sep, y),
+        booster: separate(configs[stack], configs[booster], stage_front(mission, 1), t_sep, y),
     }
     # The legs really start from these states.
     for leg in (upper, booster):
@@ -128,11 +127,11 @@ def test_stacked_leg_equals_hand_written_single_stage(name: str, tmp_path: Path)
     y_staged = combined.segments[-1].y_end
 
     single = parse_mission(_equivalent_single_stage(path), "stacked.toml", REPO / "missions")
-    config = single_stage_configuration(single)
+    config = stage_configuration(single, 0)
     launch = single.launch
     dec, bea = launch.declination, launch.bearing
     inputs = kernel_inputs(config, result.atmosphere, launch.site.altitude, launch.rail_length, rail_direction(dec, bea))
-    segments, _, cause, _ = ascend("single", config, inputs, 0.0, initial_state(launch_quaternion(dec, bea)),
+    segments, _, cause, _ = ascend(config, inputs, 0.0, initial_state(launch_quaternion(dec, bea)),
                                    launch.rail_length, until=t_sep)
     assert cause is None
     y_single = segments[-1].y_end
