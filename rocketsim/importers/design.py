@@ -35,6 +35,7 @@ from rocketsim.importers.rkt_pods import pod_sets
 from rocketsim.values.mission import MassOverrides, Recovery, Stage
 from rocketsim.mission.writer import MissionPlan, StagePlan, mission_toml, part_count, part_entry_of
 from rocketsim.values.parts import Parachute, PointMass
+from rocketsim.values.stage_roles import ToolboxRole
 
 DEFAULT_MAIN_ALTITUDE_M = 300.0
 SEPARATION_PLACEHOLDER_S = 1.0
@@ -168,7 +169,7 @@ def _three_files(
 ) -> ImportResult:
     whole, boost, top = designs
     warnings = [f"{d.source}: {w}" for d in designs for w in d.warnings]
-    for d, role in zip(designs, ("combined", "booster", "upper")):
+    for d, role in zip(designs, (ToolboxRole.JOINED.value, ToolboxRole.BOOSTER.value, ToolboxRole.UPPER.value)):
         if len(d.stages) != 1:
             raise InputError.single(d.source, "RocketDesign/StageCount", f"the {role} file must be single stage (manual §1.1.1)")
     length = lambda d: d.stages[0].length  # noqa: E731 - tiny local accessor
@@ -182,8 +183,8 @@ def _three_files(
         f"{boost.source}: its stand-in cylinder for the burnt-out booster motor (manual §1.1.1) is imported as a part; "
         "remove it when the booster stage has its motor"
     )
-    upper_stage = replace(top.stages[0], name="upper")
-    booster_stage = _shifted(replace(boost.stages[0], name="booster"), offset)
+    upper_stage = replace(top.stages[0], name=ToolboxRole.UPPER.value)
+    booster_stage = _shifted(replace(boost.stages[0], name=ToolboxRole.BOOSTER.value), offset)
     motors = [(upper_motor, upper_position), (motor, position)]
     # Serial numbers are per file: each stage's main finds its deploy altitude in its own design.
     altitudes = [top.deploy_altitudes, boost.deploy_altitudes]

@@ -38,6 +38,7 @@ from rocketsim.importers.ork_xml import safe_xml_root
 from rocketsim.importers.rkt_design import (UNIT_FACTORS, FIELD_UNITS, STAGE_ELEMENTS, ImportedPart, MotorMountInfo, PodDesign, StageDesign, RocksimDesign, PartSkipped, Reader)  # noqa: F401 (re-exported)
 from rocketsim.values.mission import MassOverrides
 from rocketsim.values.parts import Part
+from rocketsim.values.stage_roles import ToolboxRole
 
 def parse_rkt(path: str | Path) -> RocksimDesign:
     """Read and parse a Rocksim file. Raises :class:`InputError` (exit 2) on any problem."""
@@ -97,7 +98,9 @@ def parse_rkt_root(root: ET.Element, source: str) -> RocksimDesign:
 
 def _read_stages(design: ET.Element, count: int, reader: Reader, walker) -> list[StageDesign]:
     """Walk the used ``StageNParts`` lists (top first), stacking stages nose to tail."""
-    names = {1: ("main",), 2: ("upper", "booster"), 3: ("upper", "middle", "booster")}[count]
+    # the toolbox's names (one stage, two), and a middle stage between them for three
+    upper, booster = ToolboxRole.UPPER.value, ToolboxRole.BOOSTER.value
+    names = {1: (ToolboxRole.LONE_STAGE.value,), 2: (upper, booster), 3: (upper, "middle", booster)}[count]
     stages: list[StageDesign] = []
     front = 0.0
     for index, tag in enumerate(STAGE_ELEMENTS[:count]):

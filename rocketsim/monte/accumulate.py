@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 
 from rocketsim.errors import InputError
+from rocketsim.values.stage_roles import is_lone_stage
 
 #: Rows per merged block.
 BLOCK = 4096
@@ -202,7 +203,7 @@ def plot_sample_mask(n: int, seed: int, limit: int = PLOT_SAMPLE) -> np.ndarray 
 def column_prefix(leg: str) -> str:
     """The prefix of a stage's runs.csv columns: ``""`` for a single stage (``main``), else
     its name with anything but letters, digits, ``+``, ``-`` and ``_`` as ``_``, then ``_``."""
-    if leg == "main":
+    if is_lone_stage(leg):
         return ""
     return "".join(c if c.isalnum() or c in "+-_" else "_" for c in leg) + "_"
 

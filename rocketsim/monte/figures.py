@@ -20,6 +20,7 @@ from rocketsim.flight.fly import FlightResult
 from rocketsim.monte.accumulate import SafeArea
 from rocketsim.monte.statistics import Ellipse, LegStatistics
 from rocketsim.output import plot_style as ps
+from rocketsim.values.stage_roles import ToolboxRole, is_lone_stage, toolbox_role
 
 _SINGLE_ELLIPSE_COLOURS = ("tab:red", "tab:green", "0.35")
 _ELLIPSE_STYLES = ("-", "--", ":")
@@ -28,22 +29,30 @@ _LABEL_PLACES = (
     (lambda p: int(np.argmax(p[:, 0])), (3, 0), "left", "center"),
     (lambda p: int(np.argmin(p[:, 1])), (0, -3), "center", "top"),
 )
-_STAGE_WORDS = {"main": "", "upper": "upper stage", "booster": "booster"}
 
 
 def _word(leg: str) -> str:
-    return _STAGE_WORDS.get(leg, leg)
+    """What a legend calls a leg: nothing for a single stage's, the toolbox's words for
+    its upper stage and booster, else the leg's own name."""
+    if is_lone_stage(leg):
+        return ""
+    return ps.STAGE_WORDS.get(toolbox_role(leg), leg)
 
 
 def _colour(leg: str, order: list[str]) -> str:
     """A stage's colour by its place among the stages (top first); a stack's green."""
     if leg not in order:
-        return ps.leg_colour("combined")
+        return ps.LEG_COLOURS[ToolboxRole.JOINED]
     return ps.leg_colour(leg, order.index(leg), len(order))
 
 
+def _single(legs: list[str]) -> bool:
+    """True when the statistics are of a single stage's one leg."""
+    return len(legs) == 1 and is_lone_stage(legs[0])
+
+
 def _ellipse_look(leg: str, k: int, order: list[str]) -> tuple[str, str]:
-    if leg == "main":
+    if is_lone_stage(leg):
         return _SINGLE_ELLIPSE_COLOURS[min(k, 2)], "-"
     return _colour(leg, order), _ELLIPSE_STYLES[min(k, 2)]
 
@@ -109,7 +118,7 @@ def landing_figure(stats: Mapping[str, LegStatistics], title: str, n_runs: int, 
     (and the safe area's outline when given). A subsampled scatter says so in its legend."""
     fig = Figure(figsize=(7.5, 7.0))
     ax = fig.add_subplot()
-    single = list(stats) == ["main"]
+    single = _single(list(stats))
     order = list(stats)
     for leg, s in stats.items():
         colour = "tab:blue" if single else _colour(leg, order)
@@ -152,7 +161,7 @@ def apogee_figure(stats: Mapping[str, LegStatistics], title: str) -> Figure:
     first), with vertical lines at the 5, 50 and 95 % percentiles labelled with their
     values, and the mean ± standard deviation in the panel's title."""
     legs = list(stats)
-    single = legs == ["main"]
+    single = _single(legs)
     fig = Figure(figsize=(7.5, 3.2 + 2.4 * len(legs)), layout="constrained")  # room for each panel's labels
     axes = fig.subplots(len(legs), 1, squeeze=False)[:, 0]
     for ax, leg in zip(axes, legs):

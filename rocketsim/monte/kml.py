@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from rocketsim.monte.statistics import LegStatistics
 from rocketsim.output.kml import (ELLIPSE_COLOURS, STAGE_COLOURS, add_placemark, add_style, kml_coordinates,
                                   kml_document, to_lat_lon)
+from rocketsim.values.stage_roles import is_lone_stage
 
 
 def landing_kml(stats: Mapping[str, LegStatistics], latitude: float, longitude: float, title: str,
@@ -32,7 +33,7 @@ def landing_kml(stats: Mapping[str, LegStatistics], latitude: float, longitude: 
     add_placemark(doc, "launch pad", "pad", latitude, longitude)
     for leg, s in stats.items():
         folder = ET.SubElement(doc, "Folder")
-        ET.SubElement(folder, "name").text = "landings" if leg == "main" else f"{leg} landings"
+        ET.SubElement(folder, "name").text = "landings" if is_lone_stage(leg) else f"{leg} landings"
         if s.sampled:
             ET.SubElement(folder, "description").text = f"a random {len(s.landing)} of the {s.n} landings"
         lat, lon = to_lat_lon(s.landing[:, 0], s.landing[:, 1], latitude, longitude, altitude_m)
@@ -42,7 +43,7 @@ def landing_kml(stats: Mapping[str, LegStatistics], latitude: float, longitude: 
             pts = e.points(91)
             elat, elon = to_lat_lon(pts[:, 0], pts[:, 1], latitude, longitude, altitude_m)
             pm = ET.SubElement(folder, "Placemark")
-            ET.SubElement(pm, "name").text = e.label if leg == "main" else f"{leg} {e.label}"
+            ET.SubElement(pm, "name").text = e.label if is_lone_stage(leg) else f"{leg} {e.label}"
             ET.SubElement(pm, "description").text = (
                 f"semi-axes {e.semi_major_m:.0f} m × {e.semi_minor_m:.0f} m, major axis toward {e.orientation_deg:.0f}°")
             ET.SubElement(pm, "styleUrl").text = f"#ell_{min(k, 2)}"

@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from rocketsim.monte.accumulate import LegAccumulator, MonteAccumulator, SafeArea, wilson_interval
+from rocketsim.values.stage_roles import is_lone_stage
 
 #: Apogee percentiles reported (%), as ``apogee.p5_m``, ``p50_m``, ``p95_m``.
 APOGEE_PERCENTILES: tuple[int, ...] = (5, 50, 95)
@@ -229,10 +230,8 @@ def summary_from(acc: MonteAccumulator, mission_name: str, model: dict[str, Any]
     out: dict[str, Any] = {"mission": mission_name, "n_runs": acc.n_runs, "n_failed": acc.n_failed, "seed": acc.seed}
     if stats is None:
         stats = statistics_from(acc)
-    if acc.legs == ("main",):
-        out.update(stats["main"].as_dict())
-    else:
-        out.update(stats[acc.legs[0]].as_dict())
+    out.update(stats[acc.legs[0]].as_dict())
+    if not (len(acc.legs) == 1 and is_lone_stage(acc.legs[0])):
         out["stages"] = {leg: {"name": leg, "n_ok": s.n, **s.as_dict()} for leg, s in stats.items()}
     if model is not None:
         out["uncertainty"] = model

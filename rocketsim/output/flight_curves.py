@@ -26,11 +26,18 @@ marked when it falls inside the leg's own flight.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rocketsim.flight import layout as d
 from rocketsim.flight.inputs import burn_end_time
+from rocketsim.values.stage_roles import is_lone_stage
+
+if TYPE_CHECKING:
+    from rocketsim.flight.fly import FlightResult
+    from rocketsim.rocket.configuration import Configuration
+    from rocketsim.values.motor import Motor
 
 
 @dataclass(frozen=True, eq=False)
@@ -95,29 +102,20 @@ def stage_label(leg_name: str, config_name: str, stack: bool = False, order: int
     smaller one), else the stage's name (with the configuration's, when it differs)."""
     if stack:
         return "stages joined" if order == 0 else f"{leg_name} joined"
-    if leg_name in (config_name, "main"):
+    if leg_name == config_name or is_lone_stage(leg_name):
         return config_name
     return f"{config_name} ({leg_name})"
 
 
-def leg_roles(result) -> dict[str, tuple[bool, int]]:
-    """Leg name → (is a stack, order) from the result's stack and stage names; a result
-    without them (one stage, or the two-stage ``combined``/``upper``/``booster`` legs)
-    by position, ``combined`` being the stack."""
-    stacks = tuple(getattr(result, "stack_names", ()) or ())
-    stages = tuple(getattr(result, "stage_names", ()) or ())
+def leg_roles(result: FlightResult) -> dict[str, tuple[bool, int]]:
+    """Leg name → (is a stack, order): a stack's place from the full stack
+    (``result.stack_names``), a stage's from the top (``result.stage_names``)."""
     roles: dict[str, tuple[bool, int]] = {}
-    others = 0
     for leg in result.legs:
-        if leg.name in stacks:
-            roles[leg.name] = (True, stacks.index(leg.name))
-        elif leg.name in stages:
-            roles[leg.name] = (False, stages.index(leg.name))
-        elif leg.name == "combined":
-            roles[leg.name] = (True, 0)
+        if leg.name in result.stack_names:
+            roles[leg.name] = (True, result.stack_names.index(leg.name))
         else:
-            roles[leg.name] = (False, others)
-            others += 1
+            roles[leg.name] = (False, result.stage_names.index(leg.name))
     return roles
 
 
@@ -140,16 +138,21 @@ def _first_time(leg, kind: str) -> float | None:
     return next((float(e.time_s) for e in leg.events if e.kind.value == kind), None)
 
 
+def _first_motor(config: Configuration) -> Motor | None:
+    """The motor of the configuration's first mount (None without motors): the one a mark
+    without a note of its own is labelled with."""
+    return config.mounts[0].motor if config.mounts else None
+
+
 def _burnout(leg, t: np.ndarray, z: np.ndarray) -> Mark | None:
     """The burnout of the leg's motor, when it falls inside the leg's own flight."""
-    mount = getattr(leg.config, "mount", None)
-    if mount is None or not len(t):
+    motor = _first_motor(leg.config)
+    if motor is None or not len(t):
         return None
     t_b = burn_end_time(leg.config)
     if not (t[0] <= t_b <= t[-1]):
         return None
-    motor = getattr(mount, "motor", None)
-    return Mark("burnout", t_b, float(np.interp(t_b, t, z)), getattr(motor, "code", ""))
+    return Mark("burnout", t_b, float(np.interp(t_b, t, z)), motor.code)
 
 
 def _stage(leg, stack: bool = False, order: int = 0, n_stages: int = 1) -> StageCurves:
@@ -163,9 +166,10 @@ def _stage(leg, stack: bool = False, order: int = 0, n_stages: int = 1) -> Stage
         keep = curve.t <= apogee + 1e-9 if apogee is not None else np.ones(len(curve.t), dtype=bool)
         margin_t.append(curve.t[keep])
         margin.append(np.asarray(diag[keep, d.D_LEVER], dtype=float) / leg.config.reference_diameter)
-    motor = getattr(getattr(leg.config, "mount", None), "motor", None)
+    motor = _first_motor(leg.config)
+    code = motor.code if motor is not None else ""
     marks = [Mark(e.kind.value, float(e.time_s), float(e.position[2]),
-                  (getattr(e, "note", "") or "") or (getattr(motor, "code", "") if e.kind.value == "burnout" else ""))
+                  e.note or (code if e.kind.value == "burnout" else ""))
              for e in leg.events]
     if not any(m.kind == "burnout" for m in marks) and phases:
         t = np.concatenate([p.t for p in phases])

@@ -18,6 +18,7 @@ import numpy as np
 from rocketsim.flight.events import EventKind
 from rocketsim.output.kml import STAGE_COLOURS, add_placemark, add_style, kml_document, to_lat_lon
 from rocketsim.atomic import atomic_write_text
+from rocketsim.values.stage_roles import is_lone_stage
 
 #: At most this many points per configuration's path (KML viewers slow down on more).
 MAX_POINTS = 2000
@@ -54,7 +55,7 @@ def flight_kml(result, title: str) -> str | None:
             continue
         lat, lon = to_lat_lon(xyz[:, 0], xyz[:, 1], site.latitude, site.longitude, site.altitude)
         pm = ET.SubElement(doc, "Placemark")
-        ET.SubElement(pm, "name").text = "flight path" if leg.name == "main" else f"{leg.name} path"
+        ET.SubElement(pm, "name").text = "flight path" if is_lone_stage(leg.name) else f"{leg.name} path"
         ET.SubElement(pm, "styleUrl").text = f"#path_{k}"
         line = ET.SubElement(pm, "LineString")
         ET.SubElement(line, "altitudeMode").text = "absolute"
@@ -66,7 +67,7 @@ def flight_kml(result, title: str) -> str | None:
             continue
         lat, lon = to_lat_lon(np.array([ground.position[0]]), np.array([ground.position[1]]),
                               site.latitude, site.longitude, site.altitude)
-        add_placemark(doc, "landing" if leg.name == "main" else f"{leg.name} landing", f"land_{k}",
+        add_placemark(doc, "landing" if is_lone_stage(leg.name) else f"{leg.name} landing", f"land_{k}",
                    float(lat[0]), float(lon[0]))
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"

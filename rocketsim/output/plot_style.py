@@ -3,7 +3,7 @@ and words, 2-D axes with labelled units, 3-D axes with equal scaling in metres e
 / up, and labels placed so that they do not overlap.
 
 Figures are made with :class:`matplotlib.figure.Figure` directly, never through pyplot,
-so the library holds no global figure state and never opens a window (STYLE §10). Every
+so the library holds no global figure state and never opens a window. Every
 figure of rocketsim (flight.png, trajectory.png, the Monte Carlo figures, thrust curves of
 ``rocketsim motors --plot``, ``info -o``'s aero.png) takes its colours, font sizes and axes
 from here, so they read alike.
@@ -17,6 +17,8 @@ import mpl_toolkits.mplot3d  # noqa: F401  registers the "3d" projection
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
+
+from rocketsim.values.stage_roles import ToolboxRole, toolbox_role
 
 #: Colour of each phase of a single-stage flight (segment names of ``rocketsim.flight``).
 SEGMENT_COLOURS: dict[str, str] = {
@@ -36,12 +38,18 @@ SEGMENT_LABELS: dict[str, str] = {
     "main": "main descent",
 }
 
-#: Manual Fig. 2: stages joined green, upper stage blue, booster red.
-LEG_COLOURS: dict[str, str] = {
-    "main": "tab:blue",
-    "combined": "tab:green",
-    "upper": "tab:blue",
-    "booster": "tab:red",
+#: Manual Fig. 2: stages joined green, upper stage blue, booster red (a single stage blue).
+LEG_COLOURS: dict[ToolboxRole, str] = {
+    ToolboxRole.LONE_STAGE: "tab:blue",
+    ToolboxRole.JOINED: "tab:green",
+    ToolboxRole.UPPER: "tab:blue",
+    ToolboxRole.BOOSTER: "tab:red",
+}
+
+#: What a legend calls the stages the toolbox names (manual Fig. 2's words).
+STAGE_WORDS: dict[ToolboxRole, str] = {
+    ToolboxRole.UPPER: "upper stage",
+    ToolboxRole.BOOSTER: "booster",
 }
 
 #: Line style per phase, so canopy descents stay distinguishable within one stage colour.
@@ -84,11 +92,13 @@ def stage_colour(name: str, stack: bool = False, order: int = 0, n_stages: int |
 
 
 def leg_colour(name: str, index: int | None = None, n_stages: int | None = None) -> str:
-    """Colour of a stage's path by its leg name (``upper`` blue, ``booster`` red, …); an
-    unknown name takes its place from the top: the bottom of ``n_stages`` red, the others
-    the ``index``-th colour of :data:`STAGE_CYCLE` (grey when no index is given)."""
-    if name in LEG_COLOURS:
-        return LEG_COLOURS[name]
+    """Colour of a stage's path by the toolbox role its leg name stands for (``upper``
+    blue, ``booster`` red, …, :mod:`rocketsim.values.stage_roles`); a name of the mission's
+    own takes its place from the top: the bottom of ``n_stages`` red, the others the
+    ``index``-th colour of :data:`STAGE_CYCLE` (grey when no index is given)."""
+    role = toolbox_role(name)
+    if role is not None:
+        return LEG_COLOURS[role]
     if index is None:
         return "tab:gray"
     if n_stages is not None and n_stages > 1 and index == n_stages - 1:

@@ -15,17 +15,18 @@ from rocketsim.flight.frames import vector_to_bearing
 from rocketsim.flight.legs import Leg
 from rocketsim.output import plot_style as ps
 from rocketsim.output.flight_curves import leg_roles
+from rocketsim.values.stage_roles import ToolboxRole
 
 def _stage_word(name: str, stack: bool, order: int, n_stages: int) -> str:
-    """What the legend calls a leg: ``stages joined`` (the full stack), ``upper stage`` (the
-    top stage), ``booster`` (the bottom one), else the stage's own name (manual Fig. 2's
-    words for two stages)."""
+    """What the legend calls a leg: ``stages joined`` (the full stack), the toolbox's
+    upper-stage word for the top stage and its booster word for the bottom one (of several,
+    :data:`~rocketsim.output.plot_style.STAGE_WORDS`), else the stage's own name."""
     if stack:
         return "stages joined" if order == 0 else f"{name} joined"
     if n_stages > 1 and order == 0:
-        return "upper stage"
+        return ps.STAGE_WORDS[ToolboxRole.UPPER]
     if n_stages > 1 and order == n_stages - 1:
-        return "booster"
+        return ps.STAGE_WORDS[ToolboxRole.BOOSTER]
     return name
 
 

@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from rocketsim.filehash import file_sha256
+from rocketsim.values.stage_roles import ToolboxRole, is_lone_stage, toolbox_role
 from rocketsim.output.result_rows import (
     ResultTable,
     delivery_table,
@@ -159,7 +160,7 @@ def _motor_line(m: Any) -> str:
         return str(m)
     stage = m.get("stage")
     text = motor_text(m)
-    if stage and stage != "main":
+    if stage and not is_lone_stage(stage):
         text = text.replace(str(m.get("designation", "")), f"{m.get('designation', '')} ({stage})", 1)
     optimum = m.get("optimum_delay_s")
     return text + (f", optimum delay {plain_text(optimum, 's', 1)}" if is_number(optimum) else "")
@@ -351,7 +352,7 @@ def configuration_reports(result) -> list[dict[str, Any]]:
             continue
         seen.add(id(leg.config))
         report = configuration_report(leg.config, spans.get(id(leg)))
-        if leg.name == "combined":
+        if toolbox_role(leg.name) is ToolboxRole.JOINED:
             report = {**report, "name": "stages joined (at lift-off)"}
         out.append(report)
     return out

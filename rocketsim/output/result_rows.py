@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from rocketsim.output.units import IMPERIAL, MISSING, SI, is_number, plain_text, quantity_text
+from rocketsim.values.stage_roles import is_lone_stage
 
 
 @dataclass(frozen=True)
@@ -358,7 +359,7 @@ def rocket_table(configurations: Sequence[Mapping[str, Any]], units: str = SI) -
     configurations in the states they fly in (``states``: the stack on the rail and at
     burnout, each separated one at separation and at its own burnout), never at a
     "lift-off" it does not make."""
-    names = ["rocket" if c.get("name") == "main" else str(c.get("name", "")) for c in configurations]
+    names = ["rocket" if is_lone_stage(c.get("name")) else str(c.get("name", "")) for c in configurations]
     columns = [dict(_rocket_rows(c, units)) for c in configurations]
     labels = [label for label, _ in _rocket_rows(configurations[0], units)] if configurations else []
     rows = tuple(Row(label, tuple(Cell(col.get(label, MISSING)) for col in columns)) for label in labels)

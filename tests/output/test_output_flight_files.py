@@ -119,12 +119,13 @@ def test_two_stage_plot_uses_the_manual_colours(staged):
     from matplotlib.colors import to_rgb
 
     from rocketsim.output.plot_style import LEG_COLOURS
+    from rocketsim.values.stage_roles import ToolboxRole
 
     fig = trajectory_figure(staged)
     ax = fig.axes[0]
     handles, labels = ax.get_legend_handles_labels()
     by_label = dict(zip(labels, handles))
-    assert to_rgb(by_label["stages joined"].get_color()) == to_rgb(LEG_COLOURS["combined"])
+    assert to_rgb(by_label["stages joined"].get_color()) == to_rgb(LEG_COLOURS[ToolboxRole.JOINED])
     assert any(label.startswith("booster") for label in labels)
     assert any(label.startswith("upper stage") for label in labels)
     texts = " ".join(t.get_text() for a in fig.axes for t in a.texts)  # the labels sit on an overlay axes
