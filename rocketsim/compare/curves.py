@@ -86,7 +86,7 @@ def simulated_curve(result) -> SimCurve:
             t_parts.append(np.asarray(seg.t, dtype=float))
             z_parts.append(np.asarray(seg.y[:, 2], dtype=float))
             v_parts.append(np.asarray(seg.velocity()[:, 2], dtype=float))
-            if seg.kind == 6:
+            if seg.kind == d.RIGID_BODY:
                 m_parts.append(np.asarray(seg.diagnostics()[1][:, d.D_MACH], dtype=float))
             else:
                 m_parts.append(np.full(len(seg.t), np.nan))

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from rocketsim.flight.events import EventKind
+from rocketsim.flight.layout import RIGID_BODY
 from rocketsim.flight.legs import Leg
 from rocketsim.values.motor import initial_thrust_n
 
@@ -87,7 +88,7 @@ def coast_apogee_time(path: list[Leg]) -> float | None:
     from rocketsim.flight.legs import ascend
 
     leg = path[-1]
-    seg = next((s for s in leg.segments if s.kind == 6 and s.inputs is not None
+    seg = next((s for s in leg.segments if s.kind == RIGID_BODY and s.inputs is not None
                 and abs(s.t_end - first.time_s) < 1e-9), None)
     if seg is None:
         return apogee.time_s if apogee is not None else None

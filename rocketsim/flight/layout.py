@@ -2,8 +2,13 @@
 
 The compiled dynamics (``rocketsim.flight.dynamics``) read parameters at the ``P_*``
 indices and write diagnostics at the ``D_*`` indices; writers and plots read the same
-indices without importing the kernel.
+indices, and a segment's kind (:data:`RIGID_BODY`, :data:`UNDER_CANOPY`), without
+importing the kernel.
 """
+
+#: ``Segment.kind`` (the integrator's ``kind``): which equations a phase is flown with.
+RIGID_BODY = 6      # 6-DOF rigid body: 13 states (position, attitude quaternion, momentum, angular momentum)
+UNDER_CANOPY = 3    # 3-DOF point mass under canopy: 6 states (position, momentum)
 
 # Parameter vector layout of the 6-DOF phase.
 P_AREF = 0          # reference area, m²

@@ -16,7 +16,7 @@ import numpy as np
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.flight import integrator as ig
 from rocketsim.flight.events import Deployment, Event, EventKind
-from rocketsim.flight.layout import P_T_IGNITION
+from rocketsim.flight.layout import P_T_IGNITION, RIGID_BODY
 from rocketsim.flight.inputs import NOMINAL, KernelInputs, Perturbation, burn_end_time, kernel_inputs
 from rocketsim.flight.phases import TUMBLING_TOLERANCE, Segment, rigid_body
 from rocketsim.flight.recovery import MAX_PHASE_S, descend, phase_failure, plan_triggers
@@ -146,7 +146,7 @@ def ascend(
     if rail_length <= 0 and y[9] < 0.0 and not stack:
         # Already coming down (separated after its apogee, or it peaked under thrust):
         # the apogee is the highest point flown so far; recovery starts from here.
-        start = Segment("ascent", 6, np.array([t]), y[None, :].copy(), ig.STATUS_EVENT, 0, inputs=free)
+        start = Segment("ascent", RIGID_BODY, np.array([t]), y[None, :].copy(), ig.STATUS_EVENT, 0, inputs=free)
         top = _highest(segments + [start])
         return segments + [start], [top], None, None
     t_end = until if until is not None else t + MAX_PHASE_S
@@ -185,7 +185,7 @@ def _state_at(segments: list[Segment], t: float) -> tuple[np.ndarray, np.ndarray
     """(position, ground velocity) at the stored sample nearest t (the integrator steps
     onto every burnout, so a sample lies there)."""
     for seg in segments:
-        if seg.kind == 6 and seg.t[0] <= t <= seg.t[-1]:
+        if seg.kind == RIGID_BODY and seg.t[0] <= t <= seg.t[-1]:
             i = int(np.argmin(np.abs(seg.t - t)))
             table = seg.inputs.timetable
             mass = float(np.interp(seg.t[i] - seg.inputs.params[P_T_IGNITION], table[:, 0], table[:, 2]))

@@ -51,7 +51,8 @@ _NO_CANOPY = np.zeros((0, 3))
 class Segment:
     """A stretch of flight: ``t`` (n,), states ``y`` (n, 13 or 6), how it ended.
 
-    ``kind`` 6 = rigid body (6-DOF), 3 = under canopy (3-DOF). ``end`` is the index of the
+    ``kind`` :data:`~rocketsim.flight.layout.RIGID_BODY` (6-DOF) or
+    :data:`~rocketsim.flight.layout.UNDER_CANOPY` (3-DOF). ``end`` is the index of the
     event row that stopped it (−1 when none did) and ``status`` the integrator's code.
     """
 
@@ -78,7 +79,7 @@ class Segment:
     def end_velocity(self) -> np.ndarray:
         """Ground velocity at the last sample, m/s (P/m; no pass over the segment)."""
         y = self.y[-1]
-        if self.kind == 3:
+        if self.kind == d.UNDER_CANOPY:
             return y[3:6] / self.mass
         table = self.inputs.timetable
         mass = float(np.interp(self.t[-1] - self.inputs.params[d.P_T_IGNITION], table[:, 0], table[:, 2]))
@@ -86,7 +87,7 @@ class Segment:
 
     def velocity(self) -> np.ndarray:
         """Ground velocity (n, 3) in m/s."""
-        if self.kind == 3:
+        if self.kind == d.UNDER_CANOPY:
             return self.y[:, 3:6] / self.mass
         dys, _ = self.diagnostics()
         return dys[:, 0:3]
@@ -109,7 +110,7 @@ class Segment:
     @functools.cached_property
     def _diagnostics(self) -> tuple[np.ndarray, np.ndarray]:
         i = self.inputs
-        if self.kind == 6:
+        if self.kind == d.RIGID_BODY:
             dys, diags = ig.diagnostics(6, self.t, self.y, i.params, i.timetable, i.drag_alpha, i.drag_logre,
                                         i.drag_cd, i.mach_cd, i.mach_cd_on, i.aero_rows, i.aero_logre, i.aero_cd,
                                         i.atmos, _NO_CANOPY)
@@ -144,12 +145,12 @@ def rigid_body(
     i = inputs
     t_burnout = float(i.params[d.P_T_IGNITION] + i.timetable[-1, 0])
     t, y, status, end, _ = ig.integrate(
-        6, float(t0), np.ascontiguousarray(y0, dtype=float), float(t_end), h0, RTOL * tolerance, ATOL_6DOF * tolerance,
+        d.RIGID_BODY, float(t0), np.ascontiguousarray(y0, dtype=float), float(t_end), h0, RTOL * tolerance, ATOL_6DOF * tolerance,
         H_MAX_6DOF, _events(events), np.array(stops, dtype=float), i.params, i.timetable, i.drag_alpha, i.drag_logre,
         i.drag_cd, i.mach_cd, i.mach_cd_on, i.aero_rows, i.aero_logre, i.aero_cd, i.atmos, _NO_CANOPY, MAX_STEPS,
         t_burnout, min(1.0, POWERED_TOLERANCE / tolerance),
     )
-    return Segment(name, 6, t, y, int(status), int(end), inputs=inputs)
+    return Segment(name, d.RIGID_BODY, t, y, int(status), int(end), inputs=inputs)
 
 
 def descent_inputs(atmosphere: AtmosphereTable | np.ndarray, site_altitude: float, mass: float) -> KernelInputs:
@@ -181,8 +182,8 @@ def under_canopy(
     i = inputs
     c = np.ascontiguousarray(np.asarray(canopies, dtype=float).reshape(-1, 3))
     t, y, status, end, _ = ig.integrate(
-        3, float(t0), np.ascontiguousarray(y0, dtype=float), float(t_end), 0.05, RTOL * tolerance, ATOL_3DOF * tolerance,
+        d.UNDER_CANOPY, float(t0), np.ascontiguousarray(y0, dtype=float), float(t_end), 0.05, RTOL * tolerance, ATOL_3DOF * tolerance,
         H_MAX_3DOF, _events(events), np.zeros(0), i.params, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID, _NO_MACH,
         _NO_MACH, _NO_ROWS, _NO_AXIS2, _NO_CUBE, i.atmos, c, MAX_STEPS, -np.inf, 1.0,
     )
-    return Segment(name, 3, t, y, int(status), int(end), inputs=inputs, canopies=c, mass=float(i.params[d.P_MASS]))
+    return Segment(name, d.UNDER_CANOPY, t, y, int(status), int(end), inputs=inputs, canopies=c, mass=float(i.params[d.P_MASS]))

@@ -64,7 +64,7 @@ def _leg_margins(leg) -> tuple[tuple[float, float] | None, float | None]:
     lever x_cp − x_cg does not depend on the rail constraint; the rail's last sample is the
     rail exit, always powered)."""
     d_ref = leg.config.reference_diameter
-    segs = [s for s in leg.segments if s.kind == 6 and s.inputs is not None]
+    segs = [s for s in leg.segments if s.kind == d.RIGID_BODY and s.inputs is not None]
     if d_ref <= 0.0 or not segs:
         return None, None  # no body, no margin (a point-mass stage)
     picks = [(seg, seg.powered_samples()) for seg in segs]

@@ -30,7 +30,7 @@ def _leg_peaks(leg: Leg) -> tuple[float, float, float]:
     """Largest speed (m/s), Mach number and acceleration (m/s²) over a leg's 6-DOF flight."""
     speed = mach = accel = 0.0
     for seg in leg.segments:
-        if seg.kind != 6:
+        if seg.kind != d.RIGID_BODY:
             continue
         _, diag = seg.diagnostics()
         speed = max(speed, float(np.max(np.linalg.norm(diag[:, d.D_VEL : d.D_VEL + 3], axis=1))))
@@ -52,7 +52,7 @@ def _peaks(legs: list[Leg], cache: dict[int, tuple[float, float, float]]) -> dic
 def _descent_rates(leg: Leg) -> dict[str, float]:
     rates: dict[str, float] = {}
     for seg in leg.segments:
-        if seg.kind == 3 and seg.name in ("drogue", "main"):
+        if seg.kind == d.UNDER_CANOPY and seg.name in ("drogue", "main"):
             v = seg.y[-1, 3:6] / seg.mass
             rates[seg.name] = _r(abs(v[2]), 3)
     return rates

@@ -126,7 +126,7 @@ def _norm(a: np.ndarray) -> np.ndarray:
 def _phase(seg) -> PhaseCurve:
     _, diag = seg.diagnostics()
     acc = np.asarray(diag[:, d.D_ACC:d.D_ACC + 3], dtype=float)
-    if seg.kind == 6:  # rigid body: the rocket's axis (world frame) is known
+    if seg.kind == d.RIGID_BODY:  # rigid body: the rocket's axis (world frame) is known
         axial = np.einsum("ij,ij->i", acc, np.asarray(diag[:, d.D_AXIS:d.D_AXIS + 3], dtype=float))
     else:
         axial = np.full(len(seg.t), np.nan)
@@ -160,7 +160,7 @@ def _stage(leg, stack: bool = False, order: int = 0, n_stages: int = 1) -> Stage
     apogee = _first_time(leg, "apogee")
     margin_t, margin = [], []
     for seg, curve in zip((s for s in leg.segments if len(s.t)), phases):
-        if seg.kind != 6:
+        if seg.kind != d.RIGID_BODY:
             continue
         _, diag = seg.diagnostics()
         keep = curve.t <= apogee + 1e-9 if apogee is not None else np.ones(len(curve.t), dtype=bool)

@@ -66,12 +66,12 @@ def _joined(parts: list[tuple[np.ndarray, np.ndarray]], width: int) -> np.ndarra
 
 def rigid_body_segments(leg: Leg) -> list[Segment]:
     """The leg's 6-DOF segments (rail, ascent, ballistic fall) in time order."""
-    return sorted((s for s in leg.segments if s.kind == 6), key=lambda s: float(s.t[0]))
+    return sorted((s for s in leg.segments if s.kind == d.RIGID_BODY), key=lambda s: float(s.t[0]))
 
 
 def canopy_segments(leg: Leg) -> list[Segment]:
     """The leg's 3-DOF (under canopy) segments in time order."""
-    return sorted((s for s in leg.segments if s.kind == 3), key=lambda s: float(s.t[0]))
+    return sorted((s for s in leg.segments if s.kind == d.UNDER_CANOPY), key=lambda s: float(s.t[0]))
 
 
 def ascent_table(leg: Leg) -> tuple[tuple[str, ...], np.ndarray]:
