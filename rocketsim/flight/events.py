@@ -1,4 +1,4 @@
-"""Flight events as data (STYLE §7): what happened, when, and where."""
+"""Flight events as data, not printed text: what happened, when, and where."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The safety warnings of a flight (DESIGN §3), from its stored solution.
+"""The safety warnings of a flight (docs/safety.md), from its stored solution.
 
 Each check is a plain function of the flight result and the mission's ``[safety]``
 thresholds (:class:`~rocketsim.values.mission.SafetyThresholds`, one place for every

@@ -1,4 +1,4 @@
-"""The figures of a flight that scripts rely on (DESIGN §3 ``summary.json`` keys).
+"""The figures of a flight that scripts rely on (``summary.json`` keys, docs/outputs.md).
 
 A pure function of a :class:`~rocketsim.flight.fly.FlightResult`; the JSON writer and
 the console table both read this dict, so they can never disagree.

@@ -1,4 +1,4 @@
-"""Build the stages of a mission from its validated schema (DESIGN §2, §2.1, §2.2).
+"""Build the stages of a mission from its validated schema (docs/mission.md).
 
 The loader calls :func:`build_stages` after the schema has passed. It turns each
 ``[rocket]`` / ``[[stages]]`` table into a :class:`~rocketsim.values.mission.Stage`:

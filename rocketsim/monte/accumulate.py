@@ -218,7 +218,7 @@ class MonteAccumulator:
         self.sample_mask = plot_sample_mask(n, seed, sample_limit)
         self.i_status, self.i_reason = self.columns.index("status"), self.columns.index("reason")
         self.i_warnings = self.columns.index("warnings") if "warnings" in self.columns else None
-        #: Runs in which each warning code was raised (DESIGN §3: counted in the summary).
+        #: Runs in which each warning code was raised (counted in the summary, docs/monte-carlo.md).
         self.warning_counts: dict[str, int] = {}
         self._cols: dict[str, list[int]] = {}
         for leg in self.legs:

@@ -69,7 +69,7 @@ class Ellipse:
                 + np.outer(self.semi_minor_m * np.sin(theta), minor))
 
     def as_dict(self) -> dict[str, Any]:
-        """The DESIGN §3 ``ellipses[]`` entry."""
+        """The summary's ``ellipses[]`` entry (docs/monte-carlo.md)."""
         return {"sigma": self.sigma, "probability": self.probability, "semi_major_m": self.semi_major_m,
                 "semi_minor_m": self.semi_minor_m, "orientation_deg": self.orientation_deg}
 
@@ -146,7 +146,7 @@ class LegStatistics:
         return percentiles(self.apogee_altitudes)
 
     def as_dict(self) -> dict[str, Any]:
-        """``landing``, ``ellipses``, ``apogee`` as in DESIGN §3 (None where undefined)."""
+        """``landing``, ``ellipses``, ``apogee`` as in the summary (docs/monte-carlo.md; None where undefined)."""
         apo_max = self.apogee_max_m
         if not math.isfinite(apo_max) and len(self.apogee):
             apo_max = float(np.max(self.apogee[:, 2]))
@@ -217,7 +217,7 @@ def statistics_from(acc: MonteAccumulator) -> dict[str, LegStatistics]:
 
 def summary_from(acc: MonteAccumulator, mission_name: str, model: dict[str, Any] | None = None,
                  stats: Mapping[str, LegStatistics] | None = None) -> dict[str, Any]:
-    """``summary.json`` of a Monte Carlo (DESIGN §3) from a finished accumulator.
+    """``summary.json`` of a Monte Carlo (docs/monte-carlo.md) from a finished accumulator.
 
     Single stage: the keys at the top level. Staged: per stage under ``stages.<name>``, top
     first (each with its ``name``), and the top stage's figures repeated at the top level.

@@ -4,7 +4,7 @@ Plain arrays per leg and phase, small enough to pickle cheaply to the CLI's plot
 process, which then needs neither the compiled kernel nor the whole result. What each
 quantity is (all read from the stored solution, none recomputed):
 
-* altitude: the state's z, m above the pad (world frame, DESIGN §3);
+* altitude: the state's z, m above the pad (world frame, docs/outputs.md);
 * speed: |ground velocity| (``Segment.diagnostics`` column ``D_VEL``), the quantity of
   ``summary.json``'s ``max_speed_mps``;
 * acceleration: |F/m| (``D_ACC``, gravity included), the quantity of

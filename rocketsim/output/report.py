@@ -1,4 +1,4 @@
-"""``report.html``: one self-contained page for the range-safety officer (issue 16).
+"""``report.html``: one self-contained page for the range-safety officer.
 
 A single HTML file with no scripts and nothing fetched: the figures are embedded as
 ``data:`` URIs, the style sheet is inline and uses the reader's own sans-serif font, so it
@@ -141,7 +141,7 @@ def _events(summary: Mapping[str, Any], units: str) -> list[dict[str, str]]:
 
 
 def _deployments(summary: Mapping[str, Any], units: str) -> list[dict[str, str]]:
-    """Rows of the summary's ``deployments`` (DESIGN §3): device, stage, trigger, and the
+    """Rows of the summary's ``deployments`` (docs/outputs.md): device, stage, trigger, and the
     time, altitude and speed at the trigger."""
     rows = []
     for d in summary.get("deployments") or []:
@@ -344,7 +344,7 @@ def configuration_reports(result) -> list[dict[str, Any]]:
     its own leg)."""
     from rocketsim.rocket.description import configuration_report
 
-    spans = _flown_spans(result) if getattr(result, "is_staged", False) else {}
+    spans = _flown_spans(result) if result.is_staged else {}
     seen: set[int] = set()
     out = []
     for leg in result.legs:

@@ -367,7 +367,7 @@ def rocket_table(configurations: Sequence[Mapping[str, Any]], units: str = SI) -
 
 
 def warning_items(summary: Mapping[str, Any]) -> list[tuple[str, str]]:
-    """(code, message) of each of the summary's warnings: DESIGN §3 gives them as
+    """(code, message) of each of the summary's warnings: docs/outputs.md gives them as
     ``{code, message}``; older summaries as plain strings (code empty)."""
     out = []
     for w in summary.get("warnings") or []:

@@ -1,7 +1,7 @@
 """The flight's data tables: ``Asc``, ``Des`` (manual §3.1) and the 39 flight variables
 (manual §3.8, Table 5), as ``(headers, array)`` pairs, plus an atomic CSV writer.
 
-Frames (DESIGN §3): x east, y north, z up from the pad, m; quaternion scalar first,
+Frames (docs/outputs.md): x east, y north, z up from the pad, m; quaternion scalar first,
 body→world; linear momentum (kg·m/s) and angular momentum (kg·m²/s) in the world frame.
 Every function is pure and reads only the stored solution of a
 :class:`~rocketsim.flight.legs.Leg`; nothing is re-integrated.

@@ -14,7 +14,7 @@ Per configuration:
   the configuration's length;
 * ``parts``: the mass and CG of every part (the mass models of rocketsim.body.mass).
 
-:func:`aero_curve` gives aero.csv's columns (DESIGN §3) and :func:`toolbox_tables` the
+:func:`aero_curve` gives aero.csv's columns (docs/outputs.md) and :func:`toolbox_tables` the
 toolbox's INTAB1–3 as the mission builds them.
 """
 
@@ -36,7 +36,7 @@ from rocketsim.body.mass import part_inertia
 TYPICAL_SPEED_MPS = 100.0
 BREAKDOWN_MACH = 0.3
 LOW_MARGIN_CAL = 1.0
-#: aero.csv's Mach range (DESIGN §3, issue #12: Mach 0.05 … 3).
+#: aero.csv's Mach range: Mach 0.05 … 3 (its columns: docs/outputs.md).
 CURVE_MACH = (0.05, 3.0)
 AERO_COLUMNS = ("mach", "cd_power_off", "cd_power_on", "cd_friction", "cd_pressure", "cd_base", "cd_fins",
                 "cd_parasitic", "cna_per_rad", "xcp_m")
@@ -57,13 +57,9 @@ def sea_level_reynolds(mach: float | np.ndarray, length: float) -> float | np.nd
 def buildup_tables(config: Configuration) -> AeroTables:
     """The configuration's build-up tables: its own (when the configuration carries them)
     or built from its parts, finish and motors."""
-    own = getattr(config, "aero_tables", None)
-    if isinstance(own, AeroTables):
-        return own
-    finish = getattr(config, "finish", None)
-    mounts = config.mounts
-    kwargs = {} if finish is None else {"finish_m": float(finish)}
-    return aero_tables(config.parts, nozzles=nozzles_from_mounts(mounts), **kwargs)
+    if config.aero_tables is not None:
+        return config.aero_tables
+    return aero_tables(config.parts, nozzles=nozzles_from_mounts(config.mounts), finish_m=float(config.finish))
 
 
 def cd_breakdown(tables: AeroTables, mach: float = BREAKDOWN_MACH) -> dict[str, Any]:

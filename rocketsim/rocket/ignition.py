@@ -1,4 +1,4 @@
-"""When each motor lights and each stage separates (DESIGN §2.2), as flight times.
+"""When each motor lights and each stage separates (docs/mission.md, ``[[stages]]``), as flight times.
 
 Stages are indexed from the top (0) to the bottom (N − 1); stage k (k ≥ 1) separates from
 the stack of stages 0 … k − 1 above it. A motor's ignition event refers to the stage below
