@@ -29,7 +29,7 @@ from rocketsim.guide.rows import GuideRow, row_of_flight, sort_rows
 from rocketsim.values.mission import Mission
 from rocketsim.monte.pools import ForkPool, chunk_indices, interrupted_by
 from rocketsim.monte.runner import default_jobs
-from rocketsim.rocket.staging import stage_configuration
+from rocketsim.rocket.staging import leg_names, stage_configuration
 
 
 @dataclass(frozen=True)
@@ -103,7 +103,7 @@ class GuideJob:
             config = self.built[key] = stage_configuration(mission, 0)
         else:
             config = config.with_motors(lit_motors(mission, {}, [0]))
-        return PreparedMission(mission, {config.name: config}, self.atmosphere)
+        return PreparedMission(mission, {leg_names(mission)[0]: config}, self.atmosphere)
 
     def run(self, number: int) -> GuideRow:
         """:meth:`row`, by the name the process pool calls (:mod:`rocketsim.monte.pools`)."""

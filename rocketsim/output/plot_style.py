@@ -47,10 +47,7 @@ LEG_COLOURS: dict[ToolboxRole, str] = {
 }
 
 #: What a legend calls the stages the toolbox names (manual Fig. 2's words).
-STAGE_WORDS: dict[ToolboxRole, str] = {
-    ToolboxRole.UPPER: "upper stage",
-    ToolboxRole.BOOSTER: "booster",
-}
+STAGE_WORDS: dict[ToolboxRole, str] = {ToolboxRole.UPPER: "upper stage", ToolboxRole.BOOSTER: "booster"}
 
 #: Line style per phase, so canopy descents stay distinguishable within one stage colour.
 SEGMENT_LINESTYLES: dict[str, str] = {
