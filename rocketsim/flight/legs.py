@@ -229,8 +229,9 @@ def fly_leg(
 ) -> tuple[Leg, list[FlightWarning]]:
     """A configuration's whole flight from flight time ``t0`` (s) and 6-DOF state ``y0``:
     the rail (``rail_length`` m; 0 for a stage set free in flight), ascent, then recovery
-    (every device on its trigger, :mod:`rocketsim.flight.recovery`; none when
-    ``ejection_failed``). The leg is called ``name``, by default the configuration's."""
+    (every device on its trigger, :mod:`rocketsim.flight.recovery`; ``ejection_failed``:
+    the motor's ejection charge fails, so no device set to open on it does). The leg is
+    called ``name``, by default the configuration's (a single stage's leg is ``main``)."""
     tolerance = settings.tolerance
     if settings.ballistic_failure:
         tolerance = min(tolerance, TUMBLING_TOLERANCE)  # a tumbling descent: phases.TUMBLING_TOLERANCE
