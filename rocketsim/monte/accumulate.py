@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 
 from rocketsim.errors import InputError
+from rocketsim.values.stage_roles import is_lone_stage
 
 #: Rows per merged block.
 BLOCK = 4096
@@ -202,7 +203,7 @@ def plot_sample_mask(n: int, seed: int, limit: int = PLOT_SAMPLE) -> np.ndarray 
 def column_prefix(leg: str) -> str:
     """The prefix of a stage's runs.csv columns: ``""`` for a single stage (``main``), else
     its name with anything but letters, digits, ``+``, ``-`` and ``_`` as ``_``, then ``_``."""
-    if leg == "main":
+    if is_lone_stage(leg):
         return ""
     return "".join(c if c.isalnum() or c in "+-_" else "_" for c in leg) + "_"
 
@@ -217,7 +218,7 @@ class MonteAccumulator:
         self.sample_mask = plot_sample_mask(n, seed, sample_limit)
         self.i_status, self.i_reason = self.columns.index("status"), self.columns.index("reason")
         self.i_warnings = self.columns.index("warnings") if "warnings" in self.columns else None
-        #: Runs in which each warning code was raised (DESIGN §3: counted in the summary).
+        #: Runs in which each warning code was raised (counted in the summary, docs/monte-carlo.md).
         self.warning_counts: dict[str, int] = {}
         self._cols: dict[str, list[int]] = {}
         for leg in self.legs:

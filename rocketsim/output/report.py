@@ -1,4 +1,4 @@
-"""``report.html``: one self-contained page for the range-safety officer (issue 16).
+"""``report.html``: one self-contained page for the range-safety officer.
 
 A single HTML file with no scripts and nothing fetched: the figures are embedded as
 ``data:`` URIs, the style sheet is inline and uses the reader's own sans-serif font, so it
@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from rocketsim.filehash import file_sha256
+from rocketsim.values.stage_roles import ToolboxRole, is_lone_stage, toolbox_role
 from rocketsim.output.result_rows import (
     ResultTable,
     delivery_table,
@@ -140,7 +141,7 @@ def _events(summary: Mapping[str, Any], units: str) -> list[dict[str, str]]:
 
 
 def _deployments(summary: Mapping[str, Any], units: str) -> list[dict[str, str]]:
-    """Rows of the summary's ``deployments`` (DESIGN §3): device, stage, trigger, and the
+    """Rows of the summary's ``deployments`` (docs/outputs.md): device, stage, trigger, and the
     time, altitude and speed at the trigger."""
     rows = []
     for d in summary.get("deployments") or []:
@@ -159,7 +160,7 @@ def _motor_line(m: Any) -> str:
         return str(m)
     stage = m.get("stage")
     text = motor_text(m)
-    if stage and stage != "main":
+    if stage and not is_lone_stage(stage):
         text = text.replace(str(m.get("designation", "")), f"{m.get('designation', '')} ({stage})", 1)
     optimum = m.get("optimum_delay_s")
     return text + (f", optimum delay {plain_text(optimum, 's', 1)}" if is_number(optimum) else "")
@@ -343,7 +344,7 @@ def configuration_reports(result) -> list[dict[str, Any]]:
     its own leg)."""
     from rocketsim.rocket.description import configuration_report
 
-    spans = _flown_spans(result) if getattr(result, "is_staged", False) else {}
+    spans = _flown_spans(result) if result.is_staged else {}
     seen: set[int] = set()
     out = []
     for leg in result.legs:
@@ -351,7 +352,7 @@ def configuration_reports(result) -> list[dict[str, Any]]:
             continue
         seen.add(id(leg.config))
         report = configuration_report(leg.config, spans.get(id(leg)))
-        if leg.name == "combined":
+        if toolbox_role(leg.name) is ToolboxRole.JOINED:
             report = {**report, "name": "stages joined (at lift-off)"}
         out.append(report)
     return out

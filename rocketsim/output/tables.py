@@ -1,7 +1,7 @@
 """The flight's data tables: ``Asc``, ``Des`` (manual §3.1) and the 39 flight variables
 (manual §3.8, Table 5), as ``(headers, array)`` pairs, plus an atomic CSV writer.
 
-Frames (DESIGN §3): x east, y north, z up from the pad, m; quaternion scalar first,
+Frames (docs/outputs.md): x east, y north, z up from the pad, m; quaternion scalar first,
 body→world; linear momentum (kg·m/s) and angular momentum (kg·m²/s) in the world frame.
 Every function is pure and reads only the stored solution of a
 :class:`~rocketsim.flight.legs.Leg`; nothing is re-integrated.
@@ -66,12 +66,12 @@ def _joined(parts: list[tuple[np.ndarray, np.ndarray]], width: int) -> np.ndarra
 
 def rigid_body_segments(leg: Leg) -> list[Segment]:
     """The leg's 6-DOF segments (rail, ascent, ballistic fall) in time order."""
-    return sorted((s for s in leg.segments if s.kind == 6), key=lambda s: float(s.t[0]))
+    return sorted((s for s in leg.segments if s.kind == d.RIGID_BODY), key=lambda s: float(s.t[0]))
 
 
 def canopy_segments(leg: Leg) -> list[Segment]:
     """The leg's 3-DOF (under canopy) segments in time order."""
-    return sorted((s for s in leg.segments if s.kind == 3), key=lambda s: float(s.t[0]))
+    return sorted((s for s in leg.segments if s.kind == d.UNDER_CANOPY), key=lambda s: float(s.t[0]))
 
 
 def ascent_table(leg: Leg) -> tuple[tuple[str, ...], np.ndarray]:

@@ -33,7 +33,7 @@ from rocketsim.aero.buildup_model import BuildupModel
 from rocketsim.aero.datcom_model import DatcomModel, datcom_model
 from rocketsim.atmosphere.isa import dynamic_viscosity, isa, speed_of_sound
 from rocketsim.values.mission import Mission
-from rocketsim.rocket.configuration import Configuration, single_stage_configuration
+from rocketsim.rocket.configuration import Configuration
 from rocketsim.rocket.flown_states import (SAME_TIME_S, FlightSpan, assumed_plan, burnout_time, flown_states,
                                            mission_spans, state_keys)
 from rocketsim.body.mass import part_inertia
@@ -253,11 +253,9 @@ def mission_configurations(mission: Mission) -> list[Configuration]:
     """Every configuration that flies (the stack first for staged missions), its motors
     timed by the separations known before flight (one known only in flight assumed as
     :func:`rocketsim.rocket.flown_states.assumed_plan` says)."""
-    if mission.is_staged:
-        from rocketsim.rocket.staging import staged_configurations
+    from rocketsim.rocket.staging import staged_configurations
 
-        return list(staged_configurations(mission, assumed_plan(mission)[0]).values())
-    return [single_stage_configuration(mission)]
+    return list(staged_configurations(mission, assumed_plan(mission)[0]).values())
 
 
 def configuration_spans(mission: Mission) -> list[FlightSpan | None]:

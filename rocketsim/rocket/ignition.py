@@ -1,4 +1,4 @@
-"""When each motor lights and each stage separates (DESIGN §2.2), as flight times.
+"""When each motor lights and each stage separates (docs/mission.md, ``[[stages]]``), as flight times.
 
 Stages are indexed from the top (0) to the bottom (N − 1); stage k (k ≥ 1) separates from
 the stack of stages 0 … k − 1 above it. A motor's ignition event refers to the stage below
@@ -82,16 +82,6 @@ class _Resolver:
 
     def _launch_burnout(self, k: int) -> float:
         return _burnout(self._times(k, keep=lambda mount: mount.ignition.event != "burnout"))
-
-
-def stage_ignitions(mission: Mission, separations: dict[int, float], k: int,
-                    unlit: Collection[MotorKey] = ()) -> list[tuple[MotorMount, float]]:
-    """(mount, ignition flight time) of each mount of stage k (inf: not lit, or not yet known).
-
-    A cluster whose members fail individually is expanded by :func:`motor_ignitions`.
-    """
-    r = _Resolver(mission, separations, unlit)
-    return [(mount, r.ignition(k, i)) for i, mount in enumerate(mission.stages[k].motors)]
 
 
 def motor_ignitions(mission: Mission, separations: dict[int, float], stages: range | list[int],
