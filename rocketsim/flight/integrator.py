@@ -4,7 +4,7 @@ The tableau, error estimate and 4th-order continuous extension are those of Dorm
 Prince (1980) as given by Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.5–6. Events are
 zero crossings g(t, y) = 0 located by the Illinois (modified regula falsi) method on the
 step's dense-output polynomial, so an event time is exact to the interpolant, not to the
-step (DESIGN §4). One phase is one call: it ends at the first terminal event, at
+step (docs/performance.md has its tolerances). One phase is one call: it ends at the first terminal event, at
 ``t_end``, or with a failure status; every accepted step is stored.
 
 Event rows: ``(kind, value, direction)`` with kind 0 = altitude above the pad z − value,

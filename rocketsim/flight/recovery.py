@@ -1,4 +1,4 @@
-"""Recovery: which device opens when (DESIGN §2.2), and the flight from then to the ground.
+"""Recovery: which device opens when (docs/mission.md, ``deploy``), and the flight from then to the ground.
 
 Each recovery device (parachute or streamer) of a configuration gets a :class:`Trigger`:
 

@@ -1,4 +1,4 @@
-"""``rocketsim import``: Rocksim and OpenRocket designs → a commented mission TOML (DESIGN §2.3).
+"""``rocketsim import``: Rocksim and OpenRocket designs → a commented mission TOML (docs/commands.md, ``import``).
 
 :func:`import_design` reads one design file of either kind, told apart by content (a ZIP,
 gzip or plain XML whose root is ``<openrocket>`` or ``<RockSimDocument>``), and returns

@@ -1,4 +1,4 @@
-"""Read an OpenRocket ``.ork`` design (``../reference/openrocket/SCHEMA.md``).
+"""Read an OpenRocket ``.ork`` design (OpenRocket's XML, as its own loader reads it).
 
 :func:`parse_ork_bytes` unpacks the container (:mod:`~rocketsim.importers.ork_container`),
 decodes and checks the XML (:mod:`~rocketsim.importers.ork_xml`), reads the component tree

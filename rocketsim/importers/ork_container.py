@@ -1,4 +1,4 @@
-"""The ``.ork`` container: ZIP, gzip or plain XML (``../reference/openrocket/SCHEMA.md`` §1).
+"""The ``.ork`` container: ZIP, gzip or plain XML (OpenRocket writes all three).
 
 Detection is by content, as OpenRocket's own loader does it (``GeneralRocketLoader``): the
 gzip magic ``1f 8b``, the ZIP magic ``PK``, else plain XML. Of a ZIP only the FIRST entry is

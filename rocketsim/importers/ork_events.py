@@ -1,6 +1,6 @@
 """Recovery deployment, stage separation and the stored simulations' launch conditions.
 
-* Deployment (``SCHEMA.md`` §9): a parachute or streamer carries its default
+* Deployment: a parachute or streamer carries its default
   ``deployevent`` (``launch``, ``ejection``, ``apogee``, ``altitude``,
   ``lowerstageseparation``, ``never``), ``deployaltitude`` (m above the site, used by
   ``altitude``) and ``deploydelay`` (s); a ``<deploymentconfiguration configid>`` for the

@@ -1,7 +1,7 @@
 """Mass and CG of every OpenRocket component, with OpenRocket's override rules.
 
 Masses come from the materials' densities and the geometry unless overridden (OpenRocket
-stores no part masses, ``../reference/openrocket/SCHEMA.md`` §6), as OpenRocket computes
+stores no part masses), as OpenRocket computes
 them (Niskanen 2009, techdoc §"Mass and moment of inertia calculations": each component's
 volume times its density; the classes named are in ``rc/``):
 

@@ -1,4 +1,4 @@
-"""OpenRocket components → rocketsim parts (DESIGN §2.1), with their masses placed.
+"""OpenRocket components → rocketsim parts (docs/mission.md), with their masses placed.
 
 One builder per component kind (a literal registry). Positions are the resolved fronts
 (m from the nose tip, ``ork_placement``); radii become diameters. Each part carries the
@@ -136,7 +136,7 @@ def _fins(ctx: Context, c: Component) -> PartEntry:
 
 def _root_on_axis(ctx: Context, c: Component) -> list[tuple[float, float]]:
     """A freeform outline with heights from the local body surface, so that the root lies
-    on y = 0 also where the fin sits on a nose cone or transition (DESIGN §2.1)."""
+    on y = 0 also where the fin sits on a nose cone or transition (docs/mission.md, ``points``)."""
     front = ctx.layout.front_of(c)
     r0 = ctx.layout.radius_at(c.parent, front)
     points = []

@@ -1,6 +1,6 @@
 """Where every OpenRocket component is, and its size: the design's geometry.
 
-Axial placement (``../reference/openrocket/SCHEMA.md`` §5.1): each component stores an
+Axial placement: each component stores an
 offset relative to its parent; its front is resolved to rocketsim's frame (m from the nose
 tip of the top stage, aft positive) by summing down the parent chain, with x the
 component's front relative to its parent's front, L its length and Lp the parent's:
@@ -208,7 +208,7 @@ def _fin_points(v: Values, c: Component) -> list[tuple[float, float]]:
 
 
 def _axial(v: Values, c: Component, own: float, parent_front: float, parent_len: float, prev_end: float | None) -> float:
-    """Absolute front of ``c`` (SCHEMA.md §5.1)."""
+    """Absolute front of ``c``."""
     elem = c.elem.find("axialoffset")
     if elem is None:
         elem = c.elem.find("position")
@@ -280,7 +280,7 @@ def _place_children(v: Values, layout: Layout, parent: Component, parent_front: 
 
 
 def _pod_radius(v: Values, layout: Layout, pod: Component, parent: Component) -> float:
-    """Distance (m) of a pod's or booster's axis from the rocket axis (SCHEMA.md §5.2)."""
+    """Distance (m) of a pod's or booster's axis from the rocket axis."""
     elem = pod.elem.find("radiusoffset")
     method = (elem.get("method") or "surface").lower() if elem is not None else "surface"
     offset = v.number(pod, "radiusoffset", 0.0, minimum=None)

@@ -1,7 +1,7 @@
 """OpenRocket nose-cone and transition profiles, their shell mass, and rocketsim's names.
 
 Profiles r(x) (Niskanen 2009, OpenRocket technical documentation, appendix "Nose cone and
-transition geometries", ``../reference/openrocket/techdoc/chapter-appendices.tex``), with
+transition geometries"), with
 x from the small end, L the length, R the large-end radius and the shape parameter p:
 
 * conical ``R x/L``; ogive (p ∈ [0, 1], 1 = tangent) a circular arc of radius
@@ -190,7 +190,7 @@ class ShapeChoice:
 
 def rocketsim_shape(shape: str, p: float, *, nose: bool) -> ShapeChoice:
     """Map OpenRocket's ``shape`` and parameter onto rocketsim's nose/transition shapes
-    (SCHEMA.md §14: ogive 1 = tangent; ellipsoid → elliptical; Haack 0 → von Kármán,
+    (OpenRocket's shape names: ogive 1 = tangent; ellipsoid → elliptical; Haack 0 → von Kármán,
     1/3 → LV-Haack; power p → exponent; parabolic K = 1 → rocketsim's parabolic)."""
     if shape == "conical":
         return ShapeChoice("conical")

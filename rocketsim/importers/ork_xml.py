@@ -7,7 +7,7 @@ else the zero-byte pattern of ``<?`` in UTF-16/UTF-32 without a mark, else the
 for markup declarations: a ``<!DOCTYPE``, ``<!ENTITY`` (or any other ``<!`` that is not a
 comment or CDATA section) is refused, whatever the encoding, so entity expansion ("billion
 laughs") and external entities cannot happen. Neither format ever uses a DTD
-(``../reference/openrocket/SCHEMA.md`` §2, ``../reference/rocksim/SCHEMA.md`` §1).
+(neither OpenRocket's nor Rocksim's files declare one).
 
 The parser is then given exactly the text that was checked, re-encoded as UTF-8 with the
 XML declaration removed, so it cannot decode the bytes differently from the check. Every

@@ -1,4 +1,4 @@
-"""Read a Rocksim ``.rkt`` design (XML) into rocketsim parts (SCHEMA.md in the reference set).
+"""Read a Rocksim ``.rkt`` design (XML) into rocketsim parts.
 
 Everything the file stores in its own units (mm, g, rad) goes through ONE table,
 :data:`FIELD_UNITS` → :data:`UNIT_FACTORS`, into SI. Positions are resolved to "from the nose

@@ -130,7 +130,7 @@ def polygon_trapezoid(points: list[tuple[float, float]]) -> Trapezoid:
 def root_first_outline(points: list[tuple[float, float]]) -> list[tuple[float, float]] | None:
     """A free-form outline (any start, either direction) as rocketsim wants it: from the
     root's leading edge (0, 0) out over the fin to the root's trailing edge (x > 0, 0),
-    heights from the root line (DESIGN §2.1). None when the polygon's root is not its
+    heights from the root line (docs/mission.md, fin ``points``). None when the polygon's root is not its
     lowest edge or the outline crosses below it."""
     if len(points) < 3:
         return None

@@ -72,7 +72,7 @@ class DeferredInterrupt:
 
     The serial runner flies in this process: a KeyboardInterrupt raised inside the numba
     kernel would surface as a SystemError, be recorded as that run's failure and the runs
-    would go on (issue 15). Deferring it keeps every finished run whole and stops cleanly.
+    would go on. Deferring it keeps every finished run whole and stops cleanly.
     """
 
     def __init__(self) -> None:

@@ -1,4 +1,4 @@
-"""Write a Monte Carlo's files (DESIGN §3): ``summary.json``, ``trajectory.png``,
+"""Write a Monte Carlo's files (docs/outputs.md): ``summary.json``, ``trajectory.png``,
 ``landing.png``, ``apogee.png`` and, when the site has latitude and longitude,
 ``landing.kml``. Every file is written atomically; ``runs.csv`` is the runner's.
 """
@@ -20,12 +20,12 @@ from rocketsim.output.figure_file import save_figure
 from rocketsim.output.run_files import run_jobs
 
 
-#: Keys every summary.json has (DESIGN §3), taken from the nominal flight (run 0).
+#: Keys every summary.json has (docs/outputs.md), taken from the nominal flight (run 0).
 NOMINAL_KEYS = ("rocketsim_version", "mission_file", "mission_sha256", "motors", "deployments", "warnings")
 
 
 def nominal_keys(nominal) -> dict[str, Any]:
-    """The DESIGN §3 keys of the nominal flight (its warnings and deployments: run 0's;
+    """The summary keys (docs/outputs.md) of the nominal flight (its warnings and deployments: run 0's;
     every run's warning codes are counted under ``warning_counts``)."""
     from rocketsim.flight.summary import flight_summary
 

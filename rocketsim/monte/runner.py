@@ -1,4 +1,4 @@
-"""Run the Monte Carlo flights in parallel processes and stream ``runs.csv`` (issue 5).
+"""Run the Monte Carlo flights in parallel processes and stream ``runs.csv`` (docs/monte-carlo.md).
 
 * Run ``i`` draws from its own generator (:func:`rocketsim.monte.uncertainty.draw_run`), so
   a row depends only on (mission, model, seed, i): the file is the same for any ``jobs``

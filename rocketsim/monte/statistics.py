@@ -1,4 +1,4 @@
-"""Landing and apogee statistics of a Monte Carlo (manual §3.3–3.4, PHYSICS.md §7).
+"""Landing and apogee statistics of a Monte Carlo (manual §3.3–3.4; docs/monte-carlo.md).
 
 The landing points' mean and N−1 covariance C are taken over every run that reached the
 ground (the nominal run 0 included, as CRS does). An ellipse of Mahalanobis radius k is

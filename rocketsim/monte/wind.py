@@ -1,8 +1,8 @@
 """The wind Gaussian process of the toolbox's ``rocketflight_monte`` (manual §3.3, Table 4).
 
 A run's horizontal wind perturbation is ΔX(h) = Φ(h)·w_x and ΔY(h) = Φ(h)·w_y, with two
-independent weight vectors w ~ N(MU, SIGMA) (reference/octave/README.md;
-reference/crs/uncertainty/README.md). Φ has 15 columns: the constant 1, then Gaussian
+independent weight vectors w ~ N(MU, SIGMA) (the toolbox's wind model, manual §3.3;
+docs/monte-carlo.md). Φ has 15 columns: the constant 1, then Gaussian
 bumps exp(−(h − c)²/(2·1000²)) centred at c = 0, 1000, …, 13 000 m. As in the toolbox the
 profile is formed on the basis altitudes H = 0, 10, 110, …, 11 910 m and interpolated
 linearly to the atmosphere table's altitudes.
@@ -17,7 +17,7 @@ Choices made here (and why):
   for a pad at sea level (every toolbox example) this is the same as ASL. Below the pad
   the ground value is held.
 * **Sign**: the perturbation is added to the table's wind, which in rocketsim is the
-  air's velocity (DESIGN §4). With the default MU = 0 the sign is immaterial; a
+  air's velocity (docs/atmosphere.md). With the default MU = 0 the sign is immaterial; a
   non-zero MU is therefore read as an air-velocity (toward) offset — negate a toolbox MU.
 * Sampling uses the eigen-decomposition SIGMA = V Λ Vᵀ: w = MU + V Λ^½ n, n ~ N(0, I),
   as Netlab's ``gsamp`` and CRS do (tiny negative eigenvalues from round-off clipped to 0).

@@ -1,6 +1,6 @@
 """``rocketsim info -o DIR`` files: aero.csv, aero.png and the toolbox's INTAB1–3 CSVs.
 
-Per configuration (DESIGN §3): ``aero.csv`` (columns
+Per configuration (docs/outputs.md): ``aero.csv`` (columns
 :data:`rocketsim.rocket.description.AERO_COLUMNS`), ``aero.png``
 (:func:`rocketsim.output.aero_plot.aero_figure`), ``intab1.csv`` (the time table),
 ``intab2.csv`` (DATCOM Cd against α and Reynolds number) and ``intab3.csv`` (CNα, Xcp),

@@ -3,7 +3,7 @@
 Two panels sharing the Mach axis: above, Cd at α = 0 coasting (thick) and with the motor
 burning (dashed) with the groups it is made of (friction, pressure, base, parasitic; the
 fins' share dotted); below, the CP's distance from the nose tip with CNα on the right-hand
-axis. Mach 1 is marked. The figure is returned, never shown (STYLE §10).
+axis. Mach 1 is marked. The figure is returned, never shown.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""``atmosphere.png``: the day's profile at a glance (DESIGN §5, issue 7).
+"""``atmosphere.png``: the day's profile at a glance (docs/atmosphere.md).
 
 Four panels sharing one vertical axis, altitude in km above mean sea level:
 
@@ -15,7 +15,7 @@ ends at a few km, and the rows above it are the ISA continuation of
 ``rocketsim.mission.atmosphere``, marked by a dashed line when inside the range), but always
 at least :data:`MIN_SPAN_M` above the pad. ``top_m`` overrides it.
 
-The figure is a :class:`matplotlib.figure.Figure` made without pyplot (STYLE §10); save it
+The figure is a :class:`matplotlib.figure.Figure` made without pyplot (the library never shows a figure); save it
 with :func:`rocketsim.output.figure_file.save_figure`.
 """
 

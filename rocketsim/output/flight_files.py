@@ -1,4 +1,4 @@
-"""Everything ``rocketsim fly`` writes for one flight (DESIGN §3), atomically.
+"""Everything ``rocketsim fly`` writes for one flight (docs/outputs.md), atomically.
 
 Single stage: ``ascent.csv``, ``descent.csv``, ``flight_variables.csv``, ``summary.json``,
 ``trajectory.png``. Staged: ``ascent_<config>.csv`` for each configuration flown (each

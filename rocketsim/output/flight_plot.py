@@ -1,4 +1,4 @@
-"""``flight.png``: altitude, speed, acceleration and static margin against time (issue 16).
+"""``flight.png``: altitude, speed, acceleration and static margin against time.
 
 Two columns of panels on shared time axes:
 

@@ -1,6 +1,6 @@
-"""Output folders: who owns one, an exclusive lock while a run writes, stale-file removal (DESIGN §1).
+"""Output folders: who owns one, an exclusive lock while a run writes, stale-file removal (docs/outputs.md).
 
-Rules (DESIGN §1, issue 15):
+Rules (docs/outputs.md, "Output folders"):
 
 * A command's folder records its owner in a small marker, ``.rocketsim.json``: the command,
   the mission file (resolved path) and its SHA-256, the time, whether the results are
@@ -53,7 +53,7 @@ MARKER_NAME = ".rocketsim.json"
 LOCK_NAME = ".rocketsim.lock"
 FORMAT = 1
 
-#: Names rocketsim writes into a folder (DESIGN §3). A folder without a marker that holds one
+#: Names rocketsim writes into a folder (docs/outputs.md). A folder without a marker that holds one
 #: of these holds results of unknown origin, which a run does not overwrite without --force.
 RESULT_PATTERNS: tuple[str, ...] = (
     "summary.json", "runs.csv", "ascent*.csv", "descent*.csv", "flight_variables*.csv",

@@ -1,4 +1,4 @@
-"""``flight.png`` and ``report.html`` of a command's run, as jobs (issue 16).
+"""``flight.png`` and ``report.html`` of a command's run, as jobs (drawn in the plot worker or in this process).
 
 Every command that flies (``fly``, ``monte`` for its nominal flight, ``deliver`` for the
 final setting) adds the same two files to its folder. They are described here as jobs —

@@ -1,6 +1,6 @@
-"""Units for people: SI values with feet, ft/s and pounds beside them (issue 16).
+"""Units for people: SI values with feet, ft/s and pounds beside them.
 
-rocketsim computes and writes files in SI (DESIGN §2, §3); ``--units imperial`` only
+rocketsim computes and writes files in SI (docs/mission.md, docs/outputs.md); ``--units imperial`` only
 changes what the console tables and ``report.html`` show: every length, speed,
 acceleration and mass keeps its SI value and gains the imperial one in brackets,
 ``3,604.3 m (11,825 ft)``. UK permissions (CAA) are written in feet above mean sea level,
