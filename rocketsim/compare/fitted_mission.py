@@ -57,7 +57,7 @@ def _local_motor_files(doc_stages: list[dict[str, Any]], mission: Mission, base:
         if len(entries) != len(stage.motors):
             continue
         for entry, mount in zip(entries, stage.motors):
-            source = Path(getattr(mount.motor, "source", "") or "")
+            source = Path(mount.motor.source)
             if isinstance(entry.get("name"), str) and source.is_file() and local in source.resolve().parents:
                 entry.pop("name")
                 entry["file"] = _relocate(str(source), base, target_dir)

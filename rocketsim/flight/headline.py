@@ -16,6 +16,7 @@ import numpy as np
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.layout import RIGID_BODY
 from rocketsim.flight.legs import Leg
+from rocketsim.values.mission import Site
 from rocketsim.values.motor import initial_thrust_n
 
 #: Standard gravity, m/s² (CGPM 1901): the weight in thrust-to-weight.
@@ -152,11 +153,11 @@ def path_margins(legs: list[Leg], staged: bool) -> dict[str, float | None]:
     return out
 
 
-def lat_lon(site, x_m: float, y_m: float) -> dict[str, float] | None:
+def lat_lon(site: Site, x_m: float, y_m: float) -> dict[str, float] | None:
     """``{lat_deg, lon_deg}`` of a point x m east, y m north of the pad, when the site has a
     latitude and longitude (the WGS-84 tangent plane at the pad, as ``deliver`` and
     ``landing.kml`` use)."""
-    if getattr(site, "latitude", None) is None or getattr(site, "longitude", None) is None:
+    if site.latitude is None or site.longitude is None:
         return None
     from rocketsim.flight.geodesy import local_to_latlon
 

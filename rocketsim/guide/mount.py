@@ -147,7 +147,7 @@ def with_motor(mission: Mission, motor: Motor, mount: Mount) -> tuple[Mission, f
     new_mount: MotorMount = replace(stage.motors[0], motor=motor, position=position)
     stages = mission.stages[:k] + (replace(stage, motors=(new_mount,)),)
     motor_notes = ("motor_overhang", "ejection_delay")
-    notes = tuple(n for n in mission.notes if getattr(n, "code", "") not in motor_notes)
+    notes = tuple(n for n in mission.notes if n.code not in motor_notes)
     notes += tuple(w for w in design_warnings(stages) if w.code in motor_notes)
     return replace(mission, stages=stages, notes=notes), position
 

@@ -248,11 +248,11 @@ def look_up(use: MotorUse, search_dirs: list | None = None, burn_time: float | N
     except InputError as exc:
         return LibraryMotor(None, reason="; ".join(p.message for p in exc.problems))
     if best is entry:
-        return LibraryMotor(use.name, motor.length_m, motor.loaded_mass_kg, getattr(motor, "delays", "") or "")
+        return LibraryMotor(use.name, motor.length_m, motor.loaded_mass_kg, motor.delays)
     name = best.file.rsplit(".", 1)[0]
     note = (f"motor {use.name}: the library's curve {entry.file} burns {entry.burn_time_s:.2f} s, OpenRocket's stored "
             f"flight {burn_time:.2f} s; the curve {best.file} ({best.burn_time_s:.2f} s, {best.total_impulse_ns:.2f} N·s) is used")
-    return LibraryMotor(name, motor.length_m, motor.loaded_mass_kg, getattr(motor, "delays", "") or "", note=note)
+    return LibraryMotor(name, motor.length_m, motor.loaded_mass_kg, motor.delays, note=note)
 
 
 def radial_groups(offsets: tuple[tuple[float, float], ...], axis_offset: float = 0.0) -> list[tuple[int, float]]:

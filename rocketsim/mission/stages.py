@@ -86,7 +86,7 @@ def build_part(schema_part: BaseModel, path: str, source: str, stage_finish: flo
     if "finish" in d:
         d["finish"] = None if d["finish"] is None else finish_m(d["finish"], stage_finish)
     if "deploy" in d:
-        d["deploy"] = _deploy(getattr(schema_part, "deploy"))
+        d["deploy"] = _deploy(schema_part.deploy)
     if kind == "parachute":
         cd, area, cd_s = d.pop("cd"), d.pop("area"), d.pop("cd_s")
         return p.Parachute(cd_s=cd_s if cd_s is not None else cd * area, cd=cd, area=area, **d)

@@ -228,7 +228,7 @@ def report_context(
     ``mission.path`` unless given.
     """
     if mission_sha256 is None:  # summary.json's own, so the two cannot disagree
-        mission_sha256 = summary.get("mission_sha256") or file_sha256(getattr(mission, "path", None))
+        mission_sha256 = summary.get("mission_sha256") or file_sha256(mission.path)
     if version is None:
         from rocketsim import __version__ as version
     when = (generated or datetime.now(timezone.utc)).astimezone(timezone.utc)
@@ -236,8 +236,8 @@ def report_context(
     warnings += [{"code": "", "message": str(w)} for w in extra_warnings]
     ctx: dict[str, Any] = {
         "command": command,
-        "title": str(summary.get("mission") or getattr(mission, "name", "") or "rocketsim"),
-        "mission_file": Path(mission.path).name if getattr(mission, "path", None) is not None else "",
+        "title": str(summary.get("mission") or mission.name or "rocketsim"),
+        "mission_file": Path(mission.path).name if mission.path is not None else "",
         "mission_sha256": mission_sha256 or "",
         "generated": when.strftime("%Y-%m-%d %H:%M UTC"),
         "version": version,

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from rocketsim.output.units import IMPERIAL, MISSING, SI, is_number, plain_text, quantity_text
+from rocketsim.values.mission import Site
 from rocketsim.values.stage_roles import is_lone_stage
 
 
@@ -44,10 +45,10 @@ class ResultTable:
     rows: tuple[Row, ...]
 
 
-def site_altitude_known(site) -> bool:
+def site_altitude_known(site: Site) -> bool:
     """Whether the mission says where the pad is (coordinates, or an altitude other than
     the default 0 m), so that an apogee above mean sea level is worth showing."""
-    return getattr(site, "latitude", None) is not None or float(getattr(site, "altitude", 0.0) or 0.0) != 0.0
+    return site.latitude is not None or float(site.altitude) != 0.0
 
 
 def lookup(summary: Mapping[str, Any], key: str) -> Any:

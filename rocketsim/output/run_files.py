@@ -61,13 +61,12 @@ def run_files(
     summary dict. The report embeds ``flight.png`` and then ``other_figures`` (file names in
     ``folder``, written by the command itself; one that is missing is left out)."""
     out = Path(folder)
-    safety = getattr(mission, "safety", None)
-    curves = flight_curves(result, getattr(safety, "min_static_margin", 1.0))
+    curves = flight_curves(result, mission.safety.min_static_margin)
     figures = ((_write_flight_png, (curves, out / FLIGHT_PNG)),)
     names = [FLIGHT_PNG, *other_figures]
     context = report_context(command, summary, mission, configuration_reports(result), [out / n for n in names],
                              units=units, extra_warnings=extra_warnings,
-                             atmosphere_label=getattr(result.atmosphere, "source", None))
+                             atmosphere_label=result.atmosphere.source)
     report = ((write_report, (out / REPORT_HTML, context)),)
     return RunFiles(figures, report, (out / FLIGHT_PNG, out / REPORT_HTML), context, out / REPORT_HTML)
 

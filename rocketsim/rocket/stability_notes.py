@@ -17,12 +17,14 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from rocketsim.values.mission import Mission
 
-def stability_notes(mission, reports: Sequence[Mapping[str, Any]]) -> list[list[str]]:
+
+def stability_notes(mission: Mission, reports: Sequence[Mapping[str, Any]]) -> list[list[str]]:
     """The warning lines of each configuration report (``configuration_report`` dicts, in
     :func:`rocketsim.rocket.description.mission_configurations` order: the rail's first)."""
-    limit = float(getattr(getattr(mission, "safety", None), "min_static_margin", 1.0))
-    lower = {st.name for st in mission.stages[1:]} if getattr(mission, "is_staged", False) else set()
+    limit = float(mission.safety.min_static_margin)
+    lower = {st.name for st in mission.stages[1:]} if mission.is_staged else set()
     out: list[list[str]] = []
     for k, cfg in enumerate(reports):
         name = cfg.get("name", "")
