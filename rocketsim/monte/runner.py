@@ -53,6 +53,7 @@ from rocketsim.monte.runsfile import (  # csv_line and read_runs: public names k
 from rocketsim.monte.rowfields import N_LEG_FIELDS, leg_fields as _leg_fields, num as _num
 from rocketsim.monte.pools import Batch, ForkPool, SerialPool, chunk_indices, interrupted_by  # noqa: F401 (interrupted_by re-exported)
 from rocketsim.monte.wind import profile
+from rocketsim.rocket.staging import leg_names as staging_leg_names
 
 __all__ = ["COMMON_COLUMNS", "LEG_COLUMNS", "Progress", "RunJob", "StreamedRuns", "columns_for", "run_columns",
            "csv_line", "default_jobs", "leg_names", "read_runs", "run_monte_carlo"]
@@ -73,7 +74,7 @@ assert len(LEG_COLUMNS) == N_LEG_FIELDS  # the columns and the fields rowfields 
 def leg_names(prepared: PreparedMission) -> tuple[str, ...]:
     """The legs a row reports: ``("main",)``, or each stage's name, top first, when staged
     (``("upper", "booster")`` for an unnamed two-stage rocket)."""
-    return tuple(st.name for st in prepared.mission.stages) if prepared.mission.is_staged else ("main",)
+    return staging_leg_names(prepared.mission)
 
 
 def extra_columns(prepared: PreparedMission) -> tuple[str, ...]:
