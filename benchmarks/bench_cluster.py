@@ -32,7 +32,7 @@ def _child(mode: str, n: int, workers: int, out: Path) -> None:
     from rocketsim.flight.fly import prepare
     from rocketsim.mission.loader import load_mission
     from rocketsim.monte.accumulate import SafeArea
-    from rocketsim.monte.report import write_monte_outputs
+    from rocketsim.monte.files import write_monte_outputs
     from rocketsim.monte.runner import run_monte_carlo
     from rocketsim.monte.uncertainty import uncertainty_model
 

@@ -32,7 +32,7 @@ _EXPORTS: dict[str, str] = {
     "FlightResult": "rocketsim.flight.fly",
     "flight_summary": "rocketsim.flight.summary",
     "write_fly_outputs": "rocketsim.output.fly_folder",
-    "write_monte_folder": "rocketsim.monte.folder",
+    "write_monte_folder": "rocketsim.monte.files",
     "write_deliver_outputs": "rocketsim.deliver.files",
     "write_guide_outputs": "rocketsim.guide.files",
     "Perturbation": "rocketsim.flight.inputs",

@@ -14,7 +14,7 @@ exits 130 like an interruption, every finished run kept. ``--radius R`` or
 Wilson interval.
 
 The decisions around the runs (seed, safe area, refusals, the interrupted-run record, exit
-3) are :mod:`rocketsim.monte.study`'s; the files :func:`rocketsim.monte.folder.
+3) are :mod:`rocketsim.monte.study`'s; the files :func:`rocketsim.monte.files.
 write_monte_folder`'s. This module parses, shows progress and results, and maps exits.
 """
 
@@ -102,7 +102,7 @@ def monte(
     nominal flight and report.html."""
     from rocketsim.flight.fly import prepare
     from rocketsim.mission.loader import load_mission
-    from rocketsim.monte.folder import MONTE_FIGURES, write_monte_folder
+    from rocketsim.monte.files import MONTE_FIGURES, write_monte_folder
     from rocketsim.monte.runmeta import sidecar_path
     from rocketsim.monte.study import (RunOptions, RunsInterrupted, check_replaceable, fly_runs, read_safe_area,
                                        resolve_seed, simulation_failure)

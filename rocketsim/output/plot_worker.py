@@ -34,7 +34,7 @@ from types import TracebackType
 Job = tuple  # (function, args): a picklable module-level function writing one file
 
 #: What the helper imports while the parent works: ``fly``'s figures (the Monte Carlo
-#: names its own, :data:`rocketsim.monte.folder.MONTE_FIGURES`).
+#: names its own, :data:`rocketsim.monte.files.MONTE_FIGURES`).
 FLY_FIGURES = ("rocketsim.output.plots", "rocketsim.output.flight_plot", "rocketsim.output.flight_files")
 
 _HEADER = struct.Struct("<Q")  # payload length, bytes

@@ -78,7 +78,7 @@ def test_write_monte_outputs_computes_the_statistics_once(repo, tmp_path, monkey
     import rocketsim.monte.statistics as st
     from rocketsim.flight.fly import prepare
     from rocketsim.mission.loader import load_mission
-    from rocketsim.monte.report import write_monte_outputs
+    from rocketsim.monte.files import write_monte_outputs
     from rocketsim.monte.runner import run_monte_carlo
     from rocketsim.monte.uncertainty import uncertainty_model
 

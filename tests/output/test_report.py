@@ -228,7 +228,7 @@ def test_monte_report_has_the_ellipses_and_the_exceedance(prepared, model, tmp_p
     """Each ellipse with the probability a 2-D Gaussian holds inside it, 1 − exp(−k²/2):
     39.3 % (1σ), 86.5 % (2σ), 95 %; and the fraction landing outside a 300 m circle."""
     from rocketsim.monte.accumulate import SafeArea
-    from rocketsim.monte.report import write_monte_outputs
+    from rocketsim.monte.files import write_monte_outputs
     from rocketsim.monte.runner import run_monte_carlo
 
     runs = run_monte_carlo(prepared, model, n=12, seed=3, runs_csv=tmp_path / "runs.csv", jobs=1)
