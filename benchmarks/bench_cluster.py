@@ -1,4 +1,4 @@
-"""Monte Carlo on Dask versus the local runner, and the client's memory (issue 9).
+"""Monte Carlo on Dask versus the local runner, and the client's memory.
 
 * runs/s for ``-n 20000`` on ``--scheduler local:2`` (a LocalCluster of 2 worker
   processes) versus the local runner with ``--jobs 2``, same machine, same seed;

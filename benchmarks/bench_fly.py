@@ -1,6 +1,7 @@
-"""Benchmark of `rocketsim fly` on missions/clv2s1_k660.toml (issue 3 set 5 ms per flight and
-1.5 s per warm process; issue 12 asks that the build-up aerodynamics keep the per-flight
-figure as it was before them, 1.5 ms when measured on an idle machine).
+"""Benchmark of `rocketsim fly` on missions/clv2s1_k660.toml (the goals, so a warm `fly` stays
+fast: 5 ms per flight and 1.5 s per warm process, docs/performance.md; the build-up
+aerodynamics keep the per-flight figure as it was before them, 1.5 ms when measured on an
+idle machine).
 
 Prints:
 * the median time of one library flight (`fly(prepared)`) with the kernel compiled;

@@ -1,5 +1,5 @@
-"""Wall time of ``rocketsim monte missions/clv2s1_k660.toml -n 500`` (issue 12: ≤ 3 s on 2 cores;
-issue 5 set 5 s).
+"""Wall time of ``rocketsim monte missions/clv2s1_k660.toml -n 500`` (the goal: ≤ 3 s on
+2 cores; formerly 5 s).
 
 Runs the command as a subprocess (the whole process: start-up, imports, runs, plots),
 once to warm the kernel cache and then ``--repeat`` times, and prints the best and median

@@ -85,7 +85,7 @@ def test_clv2_pieces_the_readme_names(reference):
 
 
 def test_simple_k660_normal_force_rises_as_per_component_models_say():
-    """Issue #12: with Barrowman/Diederich fin lift the whole CNα of the simple K660 rocket
+    """With Barrowman/Diederich fin lift the whole CNα of the simple K660 rocket
     rises only about 6 % by Mach 0.8 (11.16 → 11.82 per rad in RocketPy's per-component
     model), not by Prandtl–Glauert's 67 %."""
     tables = aero_tables(simple_k660())

@@ -1,4 +1,4 @@
-"""The atmosphere-table CSV (DESIGN §5): round trip, every rejection with file and line,
+"""The atmosphere-table CSV (docs/atmosphere.md): round trip, every rejection with file and line,
 the atomic writer, and a hypothesis fuzz (any text → a table or an InputError)."""
 
 from __future__ import annotations
@@ -132,7 +132,7 @@ def test_fuzz_parse_or_input_error(text: str) -> None:
     assert np.all(np.isfinite(table.as_matrix()))
 
 
-# --- optional columns (issue 15): wind-only tables, ISA fills density and temperature -------
+# --- optional columns: wind-only tables, ISA fills density and temperature -----------------
 
 #: US Standard Atmosphere 1976 (NOAA/NASA/USAF, NOAA-S/T 76-1562), Table I at geometric
 #: altitude: (z m, T K, ρ kg/m³), as printed (5 significant figures).

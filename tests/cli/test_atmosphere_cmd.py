@@ -1,4 +1,4 @@
-"""``rocketsim atmosphere [MISSION] -o table.csv`` (DESIGN §5, issue 7): the CSV reads back
+"""``rocketsim atmosphere [MISSION] -o table.csv`` (docs/atmosphere.md): the CSV reads back
 equal to ``mission_atmosphere(mission)``, ``atmosphere.png`` is written beside it, and bad
 input exits 2 with one clean line."""
 
@@ -75,7 +75,7 @@ def test_default_mission_and_output(repo: Path, tmp_path: Path, monkeypatch: pyt
     monkeypatch.chdir(tmp_path)
     result = _run("atmosphere")
     assert result.exit_code == 0, result.output
-    # Its own folder (DESIGN §1 folder rules), not fly's out/mission/.
+    # Its own folder (docs/outputs.md, "Output folders"), not fly's out/mission/.
     own = tmp_path / "out" / "mission-atmosphere"
     assert (own / "atmosphere.csv").is_file() and (own / "atmosphere.png").is_file()
     assert not (tmp_path / "out" / "mission").exists()

@@ -1,8 +1,8 @@
-"""The command-line bad-input corpus (tests/cli/corpus/cases.toml; issue 15).
+"""The command-line bad-input corpus (tests/cli/corpus/cases.toml).
 
 Every case: exit 2, exactly the expected error lines on stderr (one per problem, each naming
 the file or ``command line`` and the key or line), no traceback, nothing on stdout, and
-nothing flown (no results in the output folder). Before issue 15 several of these ended as
+nothing flown (no results in the output folder). Before these checks several of these ended as
 "internal error" exit 1 (``--scheduler bogus``, ``--top nan``, a Latin-1 ``--boundary``,
 arrays nested 5000 deep) or were accepted (``--cd-mult nan``, ``-j 100000``).
 """

@@ -1,4 +1,4 @@
-"""DESIGN §1 flags and process behaviour shared by every command (issue 15).
+"""Flags and process behaviour shared by every command (docs/commands.md, "Shared behaviour").
 
 * ``--json``: stdout is exactly one JSON document (parsed whole by ``json.loads``), and it
   is the command's results (fly/deliver: the summary.json written; atmosphere: the files and

@@ -1,4 +1,4 @@
-"""`rocketsim fly`: every output file, the summary keys of DESIGN §3, exit codes."""
+"""`rocketsim fly`: every output file, the summary keys of docs/outputs.md, exit codes."""
 
 from __future__ import annotations
 
@@ -67,7 +67,7 @@ def test_fly_staged_writes_per_configuration_files(tmp_path: Path) -> None:
     result = run("fly", str(REPO / "missions" / "camdart.toml"), "-o", str(tmp_path))
     assert result.exit_code == 0, result.output
     # camdart names its stages "dart" and "booster": files and summary keys carry those
-    # names (DESIGN §3); the stack is "dart+booster".
+    # names (docs/outputs.md); the stack is "dart+booster".
     for name in ("ascent_dart+booster.csv", "ascent_booster.csv", "ascent_dart.csv", "descent_booster.csv",
                  "descent_dart.csv", "flight_variables_dart+booster.csv", "flight_variables_dart.csv",
                  "flight_variables_booster.csv", "summary.json", "trajectory.png"):

@@ -114,7 +114,7 @@ def test_without_geometry_exits_2_cleanly(reference: Path, tmp_path: Path) -> No
     result = _run("import", reference / "rocksim" / NO_GEOMETRY, "-o", out)
     assert result.exit_code == 2
     lines = result.stderr.strip().splitlines()
-    # one line per problem (DESIGN §1): the stripped file lacks the Len of each of its 3 parts
+    # one line per problem (docs/commands.md): the stripped file lacks the Len of each of its 3 parts
     assert 1 <= len(lines) <= 3
     assert all(line.startswith(f"{NO_GEOMETRY}: ") and "geometry" in line for line in lines), lines
     assert "Traceback" not in result.output

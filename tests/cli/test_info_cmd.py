@@ -2,7 +2,7 @@
 
 Hand figures for missions/clv2s1_k660.toml are the ones derived in test_info_motors.py
 (masses and CGs of each part, Barrowman CNα 9.168142 and Xcp 1.5360 m); the breakdown's
-groups must add up to its total, and aero.csv's columns are DESIGN §3's.
+groups must add up to its total, and aero.csv's columns are those of docs/outputs.md.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""``rocketsim init [FILE]``: a commented template mission that flies as written (issue 15)."""
+"""``rocketsim init [FILE]``: a commented template mission that flies as written."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""docs/mission.md (issue 15): generated from the schema, complete, and its examples are TOML.
+"""docs/mission.md: generated from the schema, complete, and its examples are TOML.
 
 * The committed file is exactly what the generator makes now (regenerate with
   ``python tools/build_mission_docs.py``): a key added to the schema without regenerating

@@ -1,4 +1,4 @@
-"""Output folders through the commands (DESIGN §1, issue 15).
+"""Output folders through the commands (docs/outputs.md, "Output folders").
 
 * Defaults keep commands apart: ``out/<stem>/``, ``out/<stem>-monte/``, ``out/<stem>-deliver/``.
 * A command replaces its own results and removes its own stale files (another staging's

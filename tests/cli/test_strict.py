@@ -1,4 +1,4 @@
-"""``--strict`` (DESIGN §1): exit 5 on a safety warning of DESIGN §3, files still written;
+"""``--strict`` (docs/commands.md): exit 5 on a safety warning (docs/safety.md), files still written;
 notes that are not safety warnings (an ejection delay the motor does not list) pass."""
 
 from __future__ import annotations

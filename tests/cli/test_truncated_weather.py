@@ -1,4 +1,4 @@
-"""Truncated NetCDF weather files are refused, not read as complete (issue 15).
+"""Truncated NetCDF weather files are refused, not read as complete.
 
 netCDF-C opens a classic-format (NetCDF-3) file whose data section was cut short and
 returns fill values for the missing bytes: a cut ERA5 download flew as a "complete"

@@ -1,4 +1,4 @@
-"""Monte Carlo on a Dask LocalCluster (issue 9): same file as the local runner, lost
+"""Monte Carlo on a Dask LocalCluster: same file as the local runner, lost
 workers and interruptions lose no finished chunk, ``resume`` completes the file, and the
 safe-area exceedance agrees with a direct count from runs.csv."""
 

@@ -1,4 +1,4 @@
-"""``deliver()`` on CLV2 + K660 in the shipped south-westerly (issue 6 "done when").
+"""``deliver()`` on CLV2 + K660 in the shipped south-westerly.
 
 Every converged result is checked by flying the returned rail setting again with
 ``fly`` on a freshly loaded mission and measuring the miss from the ground event itself,

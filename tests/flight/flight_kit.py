@@ -2,7 +2,7 @@
 hand-made motor, and the independent formulas the tests compare the kernel with.
 
 The rocket ("TR1") is a plain 75 mm airframe whose mass, CG and inertia are given as
-``overrides`` (DESIGN §2), so every number a test needs is typed here rather than read
+``overrides`` (docs/mission.md), so every number a test needs is typed here rather than read
 back from rocketsim. The motor is a hand-written RASP ``.eng`` (format:
 ``../shared/reference/motors/README.md``): a fast rise, a flat 400 N for 2.48 s and a
 1 ms tail-off, 0.6 kg propellant in a 1.2 kg motor.
@@ -81,7 +81,7 @@ def mission_toml(
     wind: str = "",
     site_altitude: float = 0.0,
 ) -> str:
-    """TOML text of the TR1 mission (DESIGN §2 format). ``aero`` is the inline table's
+    """TOML text of the TR1 mission (format: docs/mission.md). ``aero`` is the inline table's
     inside, e.g. ``"cd = 0.45"``; ``wind`` likewise, e.g. ``"speed = 5.0, from = 270.0"``."""
     aero_line = f"aero = {{ {aero} }}\n" if aero else ""
     wind_line = f"wind = {{ {wind} }}\n" if wind else ""

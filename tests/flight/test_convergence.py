@@ -1,6 +1,6 @@
-"""Integrator tolerance convergence (DESIGN §4: "tolerances chosen so that apogee and
-landing change by < 0.1 % when tightened 10×"; STYLE §11 property "results do not depend
-on the step limit").
+"""Integrator tolerance convergence: the tolerances are chosen so that apogee and landing
+change by < 0.1 % when tightened 10× (docs/performance.md, "Tolerances"), and results do
+not depend on the step limit.
 
 A converged answer moves less than the requirement when the tolerances shrink 10×; the
 tighter flight is the better estimate of the truth, so the difference bounds the error of

@@ -1,11 +1,11 @@
-"""Events are found to the root (DESIGN §4; STYLE §7), not to the step.
+"""Events are found to the root (docs/architecture.md, "events are data"), not to the step.
 
 Each event's defining condition, checked on the state stored at the event:
 
 * rail exit: the distance travelled up the rail, (X − X₀)·d̂, equals the rail length;
 * apogee: the vertical velocity (P_z/m) is zero — and no stored sample anywhere is higher;
 * drogue: at the apogee, same time and place (manual §3.1: dual deploy, drogue at apogee);
-* main: z = main_altitude above the pad; ground: z = 0, the pad's altitude (DESIGN §2:
+* main: z = main_altitude above the pad; ground: z = 0, the pad's altitude (docs/mission.md:
   event altitudes are above the pad, whatever the site's altitude ASL).
 """
 

@@ -1,4 +1,4 @@
-"""Safety warnings (issue 15, DESIGN §3): each unsafe case produces its code, each
+"""Safety warnings (docs/safety.md): each unsafe case produces its code, each
 threshold comes from ``[safety]``, and the shipped missions produce only the ones their
 designs deserve.
 

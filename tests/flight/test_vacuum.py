@@ -8,7 +8,7 @@ has the potential Φ(z) = −g0 R²/(R+z) (−dΦ/dz = −g0 R²/(R+z)²), so pe
 
 is conserved, the horizontal momentum is constant (x and y are linear in t), and the arc's
 top is where ½v_h² + g0 R z/(R+z) = E. Classical mechanics (Goldstein §3.1); the field is
-the inverse-square law of DESIGN §4 evaluated along the vertical.
+the inverse-square law of rocketsim.flight.dynamics.gravity evaluated along the vertical.
 """
 
 from __future__ import annotations

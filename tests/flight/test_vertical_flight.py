@@ -39,7 +39,8 @@ def point_mass_truth(cd: float, site_altitude: float) -> dict[str, float]:
         m = total_mass(t)
         force = thrust(t) - 0.5 * rho * v * abs(v) * cd * area - m * gravity(h)
         if v <= 0.0 and force <= 0.0:
-            return [0.0, 0.0]  # the pad holds the rocket until the thrust beats its weight (DESIGN §4)
+            # the pad holds the rocket until the thrust beats its weight (docs/architecture.md)
+            return [0.0, 0.0]
         return [v, force / m]
 
     def apogee(t, s):

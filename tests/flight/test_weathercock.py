@@ -27,7 +27,7 @@ WIND = 5.0  # m/s
 
 @pytest.mark.parametrize("from_deg", [270.0, 30.0])
 def test_weathercock_upwind_then_drift_downwind(make_mission, from_deg):
-    # main_altitude above any apogee: the single main opens at apogee (recovery rules, DESIGN §4).
+    # main_altitude above any apogee: the single main opens at apogee (recovery rules: flight/recovery.py).
     mission = make_mission(rail_length=3.0, declination=0.0, main_altitude=5000.0)
     air = with_constant_wind(isa_table(), WIND, from_deg)
     leg = fly(mission, atmosphere=air).legs[0]

@@ -1,7 +1,7 @@
 """``rocketsim guide``: exit codes, the --json document, --quiet, --strict, the output folder.
 
 The flights themselves are checked in test_guide.py; here the command's behaviour
-(DESIGN §1: one JSON document alone on stdout, nothing with --quiet, exit 2 on bad input
+(docs/commands.md: one JSON document alone on stdout, nothing with --quiet, exit 2 on bad input
 with one line, 5 with --strict when no motor is safe, each command its own folder).
 """
 

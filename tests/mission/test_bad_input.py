@@ -8,7 +8,8 @@ Each ``corpus/*.toml`` starts with comment lines the test reads:
 * ``# bug: <what is wrong>`` (optional): a known loader bug; the case is a strict xfail
   so that it turns red once the loader is fixed and the marker can go.
 
-DESIGN §1: ``mission.toml: rocket.parts[3].span: must be > 0, got -0.1``, never a traceback.
+docs/commands.md ("Exit codes"): ``mission.toml: rocket.parts[3].span: must be > 0, got -0.1``,
+never a traceback.
 """
 
 from __future__ import annotations
@@ -136,7 +137,7 @@ def test_missing_mission_file_is_exit_2(tmp_path):
 
 
 def test_bound_message_names_the_value():
-    """DESIGN §1's own example: ``rocket.parts[3].span: must be > 0, got -0.1``."""
+    """The example of docs/commands.md ("Exit codes"): ``rocket.parts[3].span: must be > 0, got -0.1``."""
     result = run_info(CORPUS / "geometry_negative_span.toml")
     assert "rocket.parts[2].span: must be > 0, got -0.08" in result.stderr
 

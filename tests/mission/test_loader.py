@@ -21,7 +21,7 @@ FINS = ('{ type = "finset", count = 3, root_chord = 0.14, tip_chord = 0.08, swee
         'thickness = 0.004, mass = 0.016, position = 1.46 }')
 
 
-#: A mission without a motor is an input error (DESIGN §1), so the default text carries one
+#: A mission without a motor is an input error (docs/commands.md, exit 2), so the default text carries one
 #: (the K660, 0.572 m, flush with the tube's aft end at 1.6 m).
 K660 = 'motor = { name = "K660", position = 1.028 }'
 
@@ -170,7 +170,7 @@ def test_parachute_role_defaults():
 
 
 def test_drogue_and_main_with_main_altitude_zero_is_refused():
-    """The toolbox's rule would never open such a main (issue 13): an input error."""
+    """The toolbox's rule would never open such a main: an input error."""
     assert problems_of(mission_text(CHUTE_A, CHUTE_B)) == [
         "m.toml: recovery.main_altitude: is 0 m, so the main (parts[4]) would never open under the drogue: "
         "give the height above the pad at which it opens, or give the main a deploy event"]
@@ -192,7 +192,7 @@ def test_part_with_mass_zero_is_accepted():
 
 
 def test_mass_from_overrides_only():
-    """All parts massless but overrides.mass given (DESIGN §2): accepted."""
+    """All parts massless but overrides.mass given (docs/mission.md, ``rocket.overrides``): accepted."""
     text = mission_text(rocket_extra="overrides = { mass = 3.0, cg = 0.9 }").replace("mass = 0.03", "mass = 0.0") \
         .replace("mass = 0.07", "mass = 0.0").replace("mass = 0.016", "mass = 0.0")
     m = parse_mission(text, "m.toml", Path("."))

@@ -1,4 +1,4 @@
-"""``suspect_input`` (DESIGN §3): each plausibility check on a typical mistake, and the
+"""``suspect_input`` (docs/plausibility.md): each plausibility check on a typical mistake, and the
 nearby good value that must stay silent.
 
 The base rocket (tests/mission/test_loader.py) is a 75 mm rocket: a 0.4 m conical nose of
@@ -260,7 +260,7 @@ def test_a_cp_ahead_of_the_nose_tip_is_suspect() -> None:
 
 
 def test_suspect_input_is_a_safety_code_shown_by_info_and_fly(tmp_path: Path) -> None:
-    # fly --strict exits 5 on it (DESIGN §3) and writes it into summary.json's warnings;
+    # fly --strict exits 5 on it (docs/safety.md) and writes it into summary.json's warnings;
     # info shows it
     from typer.testing import CliRunner
 

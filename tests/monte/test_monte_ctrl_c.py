@@ -1,4 +1,4 @@
-"""Ctrl-C during ``rocketsim monte -j 1`` (issue 15): exit 130, every finished run kept.
+"""Ctrl-C during ``rocketsim monte -j 1``: exit 130, every finished run kept.
 
 A real process gets a real SIGINT, as a terminal sends it: the runs fly in that process (the
 serial runner), where a KeyboardInterrupt raised inside the compiled kernel used to surface

@@ -1,6 +1,7 @@
-"""A motor name finds a library motor only by an exact name (DESIGN §3 Notes): its code, its
-designation (with or without the delay), its common name, with or without the maker; near
-misses are refused with the nearest names, and ambiguous names offer names that work.
+"""A motor name finds a library motor only by an exact name (motors/README.md, "Finding a
+motor"): its code, its designation (with or without the delay), its common name, with or
+without the maker; near misses are refused with the nearest names, and ambiguous names offer
+names that work.
 
 Independent checks: the names of the brief, the motor names every shipped and reference
 mission uses (read from the TOML files here), and the whole library (every code with a

@@ -121,7 +121,7 @@ def test_the_refused_reference_files(reference: Path, repo: Path) -> None:
 # --- bounds -------------------------------------------------------------------------------------
 
 def test_a_huge_broken_file_gives_a_screenful(tmp_path: Path) -> None:
-    # issue 15: a 10 MB broken .eng printed 770,000 lines using 838 MB
+    # a 10 MB broken .eng once printed 770,000 lines using 838 MB
     text = "K660 54 572 7-17 1.177 1.949 CTI\n" + "0.5 abc\n" * 1_300_000
     tracemalloc.start()
     try:

@@ -1,7 +1,7 @@
 """Absurd values and structured mutations of the real OpenRocket designs.
 
 Any input must either import to valid TOML or give one clean :class:`InputError` per
-problem naming the file and the element path; never a traceback (issue 15). The
+problem naming the file and the element path; never a traceback. The
 mutations act on the reference documents (``reference/openrocket/*.xml``, the real
 designs with their data rows left out): numbers replaced by junk, negative, NaN or
 1e300; elements deleted; axial methods and material types changed; documents truncated.

@@ -4,8 +4,9 @@ Oracle: the first ``<datapoint>`` of each stored simulation (``ork_reference``; 
 "Check values"): ``Mass`` (lift-off, motors included), ``Motor mass`` and ``CG location``,
 each rounded by OpenRocket to 3 decimals. ``Mass − Motor mass`` is OpenRocket's airframe.
 
-Tolerances, as issue 14 states them (1 %) plus the stored rounding: each stored figure is
-known to ±0.0005 (half its last digit), so the airframe difference to ±0.001 kg. The
+Tolerances: 1 % (an import must reproduce OpenRocket's mass to that) plus the stored
+rounding: each stored figure is known to ±0.0005 (half its last digit), so the airframe
+difference to ±0.001 kg. The
 imported mission is checked as the loader reads it (rocketsim's own mass model of the
 written parts), so the TOML as written reproduces OpenRocket's mass, not only the
 importer's internal sum. Motors: the library's loaded masses (``find_motor``), which

@@ -2,7 +2,7 @@
 
 Every bad input must be one clean :class:`InputError` naming the file — never another
 exception — and a document declaring a DTD or entity is refused after decoding, in any
-encoding (issue 15: a UTF-16 ``.rkt`` passed a byte search and expanded 82 kB into 6 MB).
+encoding (a UTF-16 ``.rkt`` once passed a byte search and expanded 82 kB into 6 MB).
 Both importers share the XML layer, so each case runs through the OpenRocket and the
 Rocksim parser.
 """

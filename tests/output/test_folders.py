@@ -1,4 +1,4 @@
-"""Output-folder rules of DESIGN §1 (rocketsim.output.folders), as library calls.
+"""Output-folder rules (docs/outputs.md, "Output folders"; rocketsim.output.folders), as library calls.
 
 Each rule of the module docstring is one test: a command replaces its own results and
 removes its own stale files; another command's or another mission's results, or unmarked

@@ -1,4 +1,4 @@
-"""``write_flight_outputs``: the DESIGN §3 file set, single and two-stage, written whole
+"""``write_flight_outputs``: the file set of docs/outputs.md, single and two-stage, written whole
 into the folder it is given and nowhere else."""
 
 from __future__ import annotations
@@ -97,7 +97,7 @@ def test_single_stage_plot_has_the_phases_and_events(single):
 def test_two_stage_file_set(staged, tmp_path):
     paths = write_flight_outputs(staged, tmp_path)
     names = {p.name for p in paths}
-    # camdart's stages are called "dart" and "booster" (DESIGN §3: files carry the names).
+    # camdart's stages are called "dart" and "booster" (files carry the names: docs/outputs.md).
     assert names == {
         "ascent_dart+booster.csv", "ascent_booster.csv", "ascent_dart.csv", "descent_booster.csv", "descent_dart.csv",
         "flight_variables_dart+booster.csv", "flight_variables_dart.csv", "flight_variables_booster.csv",

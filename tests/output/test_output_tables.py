@@ -1,6 +1,7 @@
 """The Asc / Des tables and the 39 flight variables (manual §3.1, §3.8 Table 5) against
 facts that do not come from the table code: the flight's events, P = m·v, unit
-quaternions, free fall in vacuum (g0·(R/(R+z))², DESIGN §4), and a finite difference of ω."""
+quaternions, free fall in vacuum (g0·(R/(R+z))², rocketsim.flight.dynamics.gravity), and a
+finite difference of ω."""
 
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ from rocketsim.output.tables import (
 )
 
 G0 = 9.80665  # m/s², standard gravity (USSA 1976)
-R_EARTH = 6_371_008.8  # m, IUGG mean radius, as DESIGN §4's g(z) uses
+R_EARTH = 6_371_008.8  # m, IUGG mean radius, as rocketsim's g(z) uses (flight/inputs.py)
 
 UNITS = ("_s", "_m", "_mps", "_radps", "_mps2", "_radps2", "_rad", "_n", "_nm", "_kg", "_kgm2", "_kgm3", "_k")
 

@@ -164,7 +164,7 @@ def test_header_names_the_mission_and_its_file_hash(reports, name, repo) -> None
 
 
 def test_warnings_first_and_prominent(reports) -> None:
-    """CamDart's main opens fast (a DESIGN §3 warning): the page says so before the results."""
+    """CamDart's main opens fast (a warning, docs/safety.md): the page says so before the results."""
     _, _, summary, html = reports["camdart"]
     messages = [w["message"] if isinstance(w, dict) else w for w in summary["warnings"]]
     assert messages, "the shipped CamDart flight is expected to carry a warning"

@@ -165,7 +165,7 @@ def test_imported_staged_mission_loads(reference: Path, tmp_path: Path) -> None:
 
 
 def test_computed_fields_that_do_not_parse_are_ignored(tmp_path: Path) -> None:
-    # Rocksim writes CalcCG as "nan." on some parts (issue 14): its own result, not an
+    # Rocksim writes CalcCG as "nan." on some parts: its own result, not an
     # input, so it is ignored with a warning; the part's CG falls back to its middle.
     text = _design(NOSE, _tube(200, 50)).replace("<CalcCG>100.0</CalcCG>", "<CalcCG>nan.</CalcCG>")
     assert "nan." in text
@@ -180,7 +180,7 @@ def test_computed_fields_that_do_not_parse_are_ignored(tmp_path: Path) -> None:
 def test_fins_in_a_sub_assembly_lie_on_the_body(tmp_path: Path) -> None:
     # A stage list holding a SubAssembly of external parts (a tube with fins, then a
     # boattail): they stack after the nose as if listed directly, and the fins lie on the
-    # tube, so the loader accepts them (issue 14: "must lie on the body").
+    # tube, so the loader accepts them (fins must lie on the body).
     from rocketsim.mission.loader import load_mission
 
     fins = ("<FinSet><Name>f</Name><Xb>0</Xb><LocationMode>2</LocationMode><FinCount>3</FinCount><RootChord>100</RootChord>"

@@ -1,4 +1,4 @@
-"""Any number of stages, clusters, air-starts and ejection deployment (issue 13).
+"""Any number of stages, clusters, air-starts and ejection deployment.
 
 Independent checks:
 * masses: every separation splits the stack's mass into the pieces' exactly (1e-12), and
@@ -215,7 +215,7 @@ def test_ejection_charge_opens_the_canopy_five_seconds_after_burnout() -> None:
     assert deployment.event == "ejection"
     assert deployment.time_s == pytest.approx(burnout + 5.0, abs=1e-9)
     assert deployment.speed_mps > 0.0
-    # The summary reports it (DESIGN §3 deployments).
+    # The summary reports it (docs/outputs.md, ``deployments[]``).
     from rocketsim.flight.summary import flight_summary
 
     (entry,) = flight_summary(result)["deployments"]

@@ -1,4 +1,4 @@
-"""Side boosters and pods, and a part's own drag override (issue 14: OpenRocket's parallel
+"""Side boosters and pods, and a part's own drag override (OpenRocket's parallel
 stages and component CD overrides must fly, not be dropped).
 
 Independent checks:

@@ -64,7 +64,7 @@ def test_separation_during_the_booster_burn_keeps_mass_and_momentum() -> None:
     # The booster, still burning, climbs well above its separation altitude.
     assert result.leg(booster).event(EventKind.APOGEE).position[2] > 2.0 * result.leg(stack).event(
         EventKind.SEPARATION).position[2]
-    # ... and the early separation is reported (DESIGN §3).
+    # ... and the early separation is reported (docs/safety.md).
     assert any(w.code == "separation_before_burnout" for w in result.warnings)
 
 

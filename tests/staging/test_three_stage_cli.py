@@ -1,4 +1,4 @@
-"""The hand-written three-stage mission through the commands a flyer uses (issue 13):
+"""The hand-written three-stage mission through the commands a flyer uses:
 ``fly``, ``monte -n 200`` and ``deliver`` (the top stage is aimed)."""
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The toolbox's missions give the same numbers as before stages, motors and recovery were
-generalised (issue 13: "the toolbox two-stage examples give the same numbers as before to
-1e-9").
+generalised (the toolbox two-stage examples must give the same numbers as before, to
+1e-9).
 
 A REGRESSION GUARD, labelled as such: ``data/toolbox_numbers_before_n_stages.json`` holds
 every event (time, x, y, z) of the four shipped toolbox missions, nominal and ballistic,

@@ -29,7 +29,7 @@ STAGED = ["camdart.toml", "blackstreak.toml"]
 
 
 def names(mission) -> tuple[str, str, str]:
-    """(stack, upper stage, booster) configuration names: the stages' own names (DESIGN §3)."""
+    """(stack, upper stage, booster) configuration names: the stages' own names (docs/outputs.md)."""
     return stack_name(mission, 1), mission.stages[0].name, mission.stages[1].name
 
 

@@ -1,4 +1,4 @@
-"""Issue 7, Done-when: CLV2 (missions/clv2s1_k660.toml) flies with an atmosphere from every
+"""CLV2 (missions/clv2s1_k660.toml) flies with an atmosphere from every
 source, each built from the real samples in ``../shared/reference/weather/`` (or, where no
 real sample holds the fields, from files written here in the reader's layout).
 
