@@ -10,7 +10,10 @@ Prints:
 
 and the ratio of that wall time to the import floor (`python -c "import numba,
 matplotlib.pyplot"` in the same interpreter), the two timed in alternation so that a
-loaded machine slows both alike (target: <= 1.25).
+loaded machine slows both alike (target: <= 1.25). Beside it, the ratio to a second floor
+that any process using a cached numba function pays: the same imports plus one call of a
+one-line ``@njit(cache=True)`` function loaded from numba's cache (loading it initialises
+numba's CPU target: its typing registries and the BLAS probe, which imports scipy.linalg).
 
 ``--profile`` prints where one flight's time goes instead (benchmarks/profile_fly.py):
 deterministic counts (steps, derivative evaluations, table searches, event root
@@ -61,19 +64,22 @@ def time_process(repeat: int) -> tuple[float, float]:
     # sandboxes, would make every process compile rocketsim's modules from source).
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
     floor_args = [sys.executable, "-c", "import numba, matplotlib.pyplot"]
-    walls, floors = [], []
+    walls, floors, kernel_floors = [], [], []
     with tempfile.TemporaryDirectory() as out:
+        one_line = Path(out) / "one_line_kernel.py"
+        one_line.write_text("import numba, matplotlib.pyplot\n@numba.njit(cache=True)\n"
+                            "def add_one(x):\n    return x + 1.0\nadd_one(1.0)\n")
+        kernel_floor_args = [sys.executable, str(one_line)]
         args = command + ["fly", str(MISSION), "-o", out, "--quiet", "--force"]
         subprocess.run(args, check=True, env=env)  # warm the numba cache and the bytecode
         subprocess.run(floor_args, check=True, env=env)
-        for _ in range(repeat):  # alternated: both see the same load
-            t = time.perf_counter()
-            subprocess.run(args, check=True, env=env)
-            walls.append(time.perf_counter() - t)
-            t = time.perf_counter()
-            subprocess.run(floor_args, check=True, env=env)
-            floors.append(time.perf_counter() - t)
-    return statistics.median(walls), statistics.median(floors)
+        subprocess.run(kernel_floor_args, check=True, env=env)  # its numba cache written
+        for _ in range(repeat):  # alternated: all three see the same load
+            for runs, argv in ((walls, args), (floors, floor_args), (kernel_floors, kernel_floor_args)):
+                t = time.perf_counter()
+                subprocess.run(argv, check=True, env=env)
+                runs.append(time.perf_counter() - t)
+    return statistics.median(walls), statistics.median(floors), statistics.median(kernel_floors)
 
 
 def profile(mission: Path) -> None:
@@ -102,10 +108,11 @@ def main() -> None:
     print(f"per flight, prepared mission (kernel compiled): {kernel * 1e3:.2f} ms  (target <= 1.5 ms)")
     print(f"per flight, tables rebuilt each time:           {whole * 1e3:.2f} ms")
     print(f"rebuilding the tables / one flight:              {(whole - kernel) / kernel:.2f}  (target <= 2)")
-    wall, floor = time_process(max(3, args.repeat // 10))
+    wall, floor, kernel_floor = time_process(max(3, args.repeat // 10))
     print(f"whole warm `rocketsim fly` process:              {wall:.2f} s   (target <= 1.5 s)")
     print(f"import floor (python -c 'import numba, matplotlib.pyplot'): {floor:.2f} s; "
           f"fly / floor = {wall / floor:.2f}  (target <= 1.25)")
+    print(f"floor with one cached numba function loaded: {kernel_floor:.2f} s; fly / that floor = {wall / kernel_floor:.2f}")
 
 
 if __name__ == "__main__":
