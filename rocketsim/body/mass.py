@@ -25,6 +25,7 @@ Part models (each a textbook result; the CG is the part's own centroid):
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -49,6 +50,12 @@ from rocketsim.values.parts import (
 
 if TYPE_CHECKING:  # the rocket layer reads the overrides, it does not depend on the mission package
     from rocketsim.values.mission import MassOverrides
+
+#: 5-point Gauss–Legendre nodes and weights on [−1, 1] for the trapezoidal fin integrals: a
+#: constant, computed once (numpy finds them from an eigenvalue problem, which costs more
+#: than the rest of a fin set's inertia).
+_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(5)
+_GAUSS_NODES.flags.writeable = _GAUSS_WEIGHTS.flags.writeable = False
 
 
 @dataclass(frozen=True)
@@ -120,7 +127,8 @@ def shell_of_revolution(mass: float, x: np.ndarray, r: np.ndarray) -> PartInerti
     own pitch m (r²/2 + Δx²/12) (a ring about a diameter plus its axial spread), plus the
     parallel-axis term.
     """
-    slant = np.hypot(np.diff(x), np.diff(r))
+    dx = np.diff(x)
+    slant = np.hypot(dx, np.diff(r))
     r_mid = 0.5 * (r[1:] + r[:-1])
     area = math.pi * 2.0 * r_mid * slant
     total_area = float(np.sum(area))
@@ -130,13 +138,21 @@ def shell_of_revolution(mass: float, x: np.ndarray, r: np.ndarray) -> PartInerti
     dm = mass * area / total_area
     cg = float(np.dot(dm, x_mid) / mass) if mass > 0 else float(np.dot(area, x_mid) / total_area)
     i_roll = float(np.dot(dm, r_mid**2))
-    i_pitch = float(np.dot(dm, r_mid**2 / 2.0 + np.diff(x) ** 2 / 12.0 + (x_mid - cg) ** 2))
+    i_pitch = float(np.dot(dm, r_mid**2 / 2.0 + dx**2 / 12.0 + (x_mid - cg) ** 2))
     return PartInertia(mass, cg, i_pitch, i_roll)
 
 
-def _nose_inertia(nose: Nose, samples: int = 2000) -> PartInertia:
-    # Points cluster toward the tip (ξ = u²), where blunt profiles change fastest.
+@functools.cache
+def _tip_clustered(samples: int) -> np.ndarray:
+    """ξ = u² on ``samples`` + 1 even steps of u in [0, 1]: points cluster toward the tip,
+    where blunt profiles change fastest. Read-only; the same for every nose, so built once."""
     xi = np.linspace(0.0, 1.0, samples + 1) ** 2
+    xi.flags.writeable = False
+    return xi
+
+
+def _nose_inertia(nose: Nose, samples: int = 2000) -> PartInertia:
+    xi = _tip_clustered(samples)
     r = geometry.nose_profile_radius(nose.shape, nose.length, nose.diameter / 2.0, xi, nose.exponent)
     return shell_of_revolution(nose.mass, nose.position + xi * nose.length, r)
 
@@ -183,9 +199,8 @@ def fin_set_inertia(fin: FinSet, body_diameter: float) -> PartInertia:
     """
     if fin.shape != "trapezoidal":
         return _strip_fin_inertia(fin, body_diameter)
-    nodes, weights = np.polynomial.legendre.leggauss(5)
-    y = 0.5 * fin.span * (nodes + 1.0)
-    w = 0.5 * fin.span * weights
+    y = 0.5 * fin.span * (_GAUSS_NODES + 1.0)
+    w = 0.5 * fin.span * _GAUSS_WEIGHTS
     chord = fin.root_chord + (fin.tip_chord - fin.root_chord) * y / fin.span
     le = fin.position + fin.sweep * y / fin.span
     te = le + chord

@@ -122,7 +122,7 @@ def section_aero(section: Section, grid: Grid, ref: Reference) -> ComponentAero:
     """A nose, transition or tube section's :class:`ComponentAero`."""
     x0 = section.x0 - ref.body_front
     x1 = section.x1 - ref.body_front
-    cf = segment_cf(grid.re_per_m, section.roughness, x0, x1, grid.m2)
+    cf = segment_cf(grid.re_per_m, section.roughness, x0, x1, grid.m2, grid.friction_factors)
     form = body_form_factor(ref.body_length, ref.diameter)
     friction = grid.full(cf * form * section.wet_area / ref.area)
     cna, xcp = _normal_force(section, ref, grid.mach.size)

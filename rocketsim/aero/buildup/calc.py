@@ -16,8 +16,11 @@ whose own running length is ℓ sees Re·ℓ/L_ref.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
+
+from rocketsim.aero.buildup.friction import compressibility_factors
 
 
 @dataclass(frozen=True, eq=False)
@@ -33,15 +36,23 @@ class Grid:
         """(n_M, n_R)."""
         return (self.mach.size, self.log10_re.size)
 
-    @property
+    # The derived axes below are cached: every component's calculator reads them, and the
+    # axes of a frozen grid do not change.
+    @cached_property
     def m2(self) -> np.ndarray:
         """Mach as an (n_M, 1) column, to broadcast against the Reynolds axis."""
         return self.mach[:, None]
 
-    @property
+    @cached_property
     def re_per_m(self) -> np.ndarray:
         """V/ν in 1/m as a (1, n_R) row: a running length ℓ has Re = ``re_per_m``·ℓ."""
         return (10.0 ** self.log10_re / self.l_ref)[None, :]
+
+    @cached_property
+    def friction_factors(self) -> tuple[np.ndarray, np.ndarray]:
+        """The skin friction's (smooth, rough) compressibility multipliers on ``m2``
+        (:func:`rocketsim.aero.buildup.friction.compressibility_factors`), (n_M, 1) each."""
+        return compressibility_factors(self.m2)
 
     def full(self, values: np.ndarray | float) -> np.ndarray:
         """``values`` (a scalar, (n_M,) or (n_M, n_R)) broadcast to an (n_M, n_R) array."""

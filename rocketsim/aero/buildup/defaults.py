@@ -36,16 +36,22 @@ DEFAULT_FINISH_M = FINISHES[DEFAULT_FINISH]
 DEFAULT_FIN_PROFILE = "rounded"
 
 
+# The axes are constants, built once; the functions hand out copies, which every table
+# then owns.
+_MACH_AXIS = np.unique(np.round(np.concatenate((
+    np.arange(0.0, 0.7, 0.05),
+    np.arange(0.7, 1.3, 0.02),
+    np.arange(1.3, 2.0, 0.05),
+    np.arange(2.0, 5.0 + 1e-9, 0.1),
+)), 10))
+_LOG10_RE_AXIS = np.round(np.arange(3.0, 9.5 + 1e-9, 0.125), 10)
+
+
 def mach_axis() -> np.ndarray:
     """The tables' Mach axis (ascending, 0 … 5)."""
-    return np.unique(np.round(np.concatenate((
-        np.arange(0.0, 0.7, 0.05),
-        np.arange(0.7, 1.3, 0.02),
-        np.arange(1.3, 2.0, 0.05),
-        np.arange(2.0, 5.0 + 1e-9, 0.1),
-    )), 10))
+    return _MACH_AXIS.copy()
 
 
 def log10_re_axis() -> np.ndarray:
     """The tables' log₁₀ Re axis (3 … 9.5 in steps of 1/8)."""
-    return np.round(np.arange(3.0, 9.5 + 1e-9, 0.125), 10)
+    return _LOG10_RE_AXIS.copy()

@@ -44,7 +44,7 @@ def fin_friction_cf(grid: Grid, roughness: float, ref: Reference) -> np.ndarray:
     """Mean C_f of a fin's surface, (n_M, n_R): the flat-plate value at the rocket's
     Reynolds number with relative roughness ``roughness``/L, L = the configuration's length
     ``ref.length`` m (OpenRocket technical documentation, §3.4.2; see the module docstring)."""
-    return plate_cf(grid.re_per_m * ref.length, roughness, ref.length, grid.m2)
+    return plate_cf(grid.re_per_m * ref.length, roughness, ref.length, grid.m2, grid.friction_factors)
 
 
 def finset_aero(fin: FinSet, body_radius: float, roughness: float, profile: str,

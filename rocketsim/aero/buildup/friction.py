@@ -75,27 +75,35 @@ def compressibility_factors(mach: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return smooth, rough
 
 
-def plate_cf(re: np.ndarray, roughness_m: float, length_m: float, mach: np.ndarray) -> np.ndarray:
+def plate_cf(re: np.ndarray, roughness_m: float, length_m: float, mach: np.ndarray,
+             factors: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """Mean C_f of a plate of ``length_m`` with roughness height ``roughness_m`` (m) at
-    Reynolds number ``re`` (on that length) and Mach ``mach`` (broadcast together)."""
-    smooth_k, rough_k = compressibility_factors(mach)
+    Reynolds number ``re`` (on that length) and Mach ``mach`` (broadcast together).
+
+    ``factors``: :func:`compressibility_factors` of ``mach`` when the caller already has
+    them (a table's every surface shares one Mach axis), else computed here."""
+    smooth_k, rough_k = compressibility_factors(mach) if factors is None else factors
     smooth = smooth_cf(re) * smooth_k
     rough = rough_cf(roughness_m / length_m) * rough_k if length_m > 0.0 else 0.0 * smooth
     return np.maximum(smooth, rough)
 
 
-def segment_cf(re_per_m: np.ndarray, roughness_m: float, x0: float, x1: float, mach: np.ndarray) -> np.ndarray:
+def segment_cf(re_per_m: np.ndarray, roughness_m: float, x0: float, x1: float, mach: np.ndarray,
+               factors: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """Mean C_f over stations x0 … x1 m of a boundary layer that starts at x = 0.
 
     ``re_per_m`` is V/ν (1/m). The drag of a plate of length x is ∝ x C_f(x), so the
-    stretch [x0, x1] carries (x1 C_f(x1) − x0 C_f(x0))/(x1 − x0).
+    stretch [x0, x1] carries (x1 C_f(x1) − x0 C_f(x0))/(x1 − x0). ``factors`` as in
+    :func:`plate_cf`.
     """
     if x1 <= x0:
         return 0.0 * np.asarray(re_per_m) * np.asarray(mach)
-    far = x1 * plate_cf(re_per_m * x1, roughness_m, x1, mach)
+    if factors is None:
+        factors = compressibility_factors(mach)
+    far = x1 * plate_cf(re_per_m * x1, roughness_m, x1, mach, factors)
     if x0 <= 0.0:
         return far / x1
-    near = x0 * plate_cf(re_per_m * x0, roughness_m, x0, mach)
+    near = x0 * plate_cf(re_per_m * x0, roughness_m, x0, mach, factors)
     return (far - near) / (x1 - x0)
 
 

@@ -54,7 +54,7 @@ def launch_lug_aero(lug: LaunchLug, roughness: float, grid: Grid, ref: Reference
     length, d_o, d_i = float(lug.length), float(lug.outer_diameter), float(lug.inner_diameter)
     mult, area = lug_cd_area(length, d_o, d_i)
     parasitic = grid.full(count * mult * stagnation_cd(grid.mach) * area / ref.area)
-    cf = plate_cf(grid.re_per_m * length, roughness, length, grid.m2)
+    cf = plate_cf(grid.re_per_m * length, roughness, length, grid.m2, grid.friction_factors)
     friction = grid.full(count * cf * math.pi * d_o * length / ref.area)
     cna, xcp = no_normal_force(grid, float(lug.position) + 0.5 * length)
     zero = grid.zeros()
