@@ -59,7 +59,11 @@ class Grid:
         v = np.asarray(values, dtype=float)
         if v.ndim == 1:
             v = v[:, None]
-        return np.ascontiguousarray(np.broadcast_to(v, self.shape), dtype=float)
+        if v.shape == self.shape and v.flags.c_contiguous:
+            return v
+        out = np.empty(self.shape)
+        out[...] = v
+        return out
 
     def zeros(self) -> np.ndarray:
         """An (n_M, n_R) array of zeros."""

@@ -34,10 +34,16 @@ def fin_outline(fin: object) -> np.ndarray:
     return np.asarray(geometry.fin_outline(fin), dtype=float)
 
 
+def _next_vertices(a: np.ndarray) -> np.ndarray:
+    """``a`` shifted one row up, the first row last: each polygon vertex's successor
+    (what ``np.roll(a, -1, axis=0)`` gives, without its generic-axis overhead)."""
+    return np.concatenate((a[1:], a[:1]))
+
+
 def _edges_at(poly: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Foremost and aftmost x of the closed polygon at each station y (vectorised)."""
     p0 = poly
-    p1 = np.roll(poly, -1, axis=0)
+    p1 = _next_vertices(poly)
     x1, y1, x2, y2 = p0[:, 0][None, :], p0[:, 1][None, :], p1[:, 0][None, :], p1[:, 1][None, :]
     yy = y[:, None]
     lo, hi = np.minimum(y1, y2), np.maximum(y1, y2)
@@ -77,13 +83,17 @@ def planform(outline: np.ndarray) -> Planform:
     """The :class:`Planform` of an outline polygon (see the module docstring)."""
     poly = np.asarray(outline, dtype=float)
     x, y = poly[:, 0], poly[:, 1]
-    area = 0.5 * abs(float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
+    area = 0.5 * abs(float(np.dot(x, _next_vertices(y)) - np.dot(y, _next_vertices(x))))
     span = float(y.max())
     if area <= 0.0 or span <= 0.0:
         return Planform(0.0, max(span, 0.0), 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0)
     dy = span / STRIPS
     ys = (np.arange(STRIPS) + 0.5) * dy
-    lead, trail = _edges_at(poly, ys)
+    # The strips' mid-stations and, last, the root and the tip, cut in one pass (each
+    # station's edges are found on their own).
+    stations = np.concatenate((ys, (0.0, span * (1.0 - 1e-9))))
+    all_lead, all_trail = _edges_at(poly, stations)
+    lead, trail = all_lead[:STRIPS], all_trail[:STRIPS]
     chord = trail - lead
     strip_area = float(np.sum(chord) * dy)
     mac = float(np.sum(chord**2) * dy) / strip_area
@@ -92,6 +102,5 @@ def planform(outline: np.ndarray) -> Planform:
     mid = 0.5 * (lead + trail)
     cos_mid = float(np.mean(dy / np.hypot(np.diff(mid), dy))) if STRIPS > 1 else 1.0
     cos_lead = float(np.mean(dy / np.hypot(np.diff(lead), dy))) if STRIPS > 1 else 1.0
-    ends_lead, ends_trail = _edges_at(poly, np.array([0.0, span * (1.0 - 1e-9)]))
-    root, tip = ends_trail - ends_lead
+    root, tip = all_trail[STRIPS:] - all_lead[STRIPS:]
     return Planform(area, span, mac, mac_y, mac_x, cos_mid, cos_lead, float(root), float(max(tip, 0.0)))

@@ -19,6 +19,7 @@ centroid.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -88,30 +89,42 @@ class Section:
         """Radius at the aft end of the section, m."""
         return float(self.r[-1])
 
-    @property
+    # The integrals below are cached: the calculators read them more than once, and a
+    # section's samples do not change.
+    @cached_property
+    def _dx(self) -> np.ndarray:
+        """Widths of the sample intervals, m."""
+        return np.diff(self.x)
+
+    def _trapezoid(self, y: np.ndarray) -> float:
+        """∫y dx over the samples by the trapezoid rule (``np.trapezoid`` on the cached
+        widths, term for term)."""
+        return float((self._dx * (y[1:] + y[:-1]) / 2.0).sum())
+
+    @cached_property
     def wet_area(self) -> float:
         """Outer surface area in m² (∫2πr√(1 + r′²)dx)."""
-        ds = np.hypot(np.diff(self.x), np.diff(self.r))
+        ds = np.hypot(self._dx, np.diff(self.r))
         return float(np.sum(np.pi * (self.r[1:] + self.r[:-1]) * ds))
 
-    @property
+    @cached_property
     def volume(self) -> float:
         """Volume under the skin in m³ (∫πr²dx; the r² trapezoid is exact for frusta only
         to O(h²), close enough on :data:`SAMPLES` points)."""
-        return float(np.trapezoid(np.pi * self.r**2, self.x))
+        return self._trapezoid(np.pi * self.r**2)
 
-    @property
+    @cached_property
     def plan_area(self) -> float:
         """Side-view (planform) area in m², ∫2r dx."""
-        return float(np.trapezoid(2.0 * self.r, self.x))
+        return self._trapezoid(2.0 * self.r)
 
-    @property
+    @cached_property
     def plan_centroid(self) -> float:
         """Centroid of the planform area, m from the nose tip."""
         area = self.plan_area
         if area <= 0.0:
             return 0.5 * (self.x0 + self.x1)
-        return float(np.trapezoid(2.0 * self.r * self.x, self.x)) / area
+        return self._trapezoid(2.0 * self.r * self.x) / area
 
     def joint_sine(self) -> float:
         """sin φ of the profile's angle to the axis at the section's aft end (the joint

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Callable
+from typing import Callable, Iterable
 
 import numpy as np
 
@@ -224,10 +224,18 @@ def aero_tables(
     return _sum(_apply_drag_overrides(owned, grid), grid, ref)
 
 
+def _added(arrays: Iterable[np.ndarray], grid: Grid) -> np.ndarray:
+    """0 + a₁ + a₂ + … in this order (as ``sum`` would add them), into one new array."""
+    total = grid.zeros()
+    for a in arrays:
+        total += a
+    return total
+
+
 def _sum(comps: list[ComponentAero], grid: Grid, ref: Reference) -> AeroTables:
-    groups = {name: sum((getattr(c, name) for c in comps), grid.zeros()) for name in GROUPS}
-    groups["base_on"] = sum((c.base_power_on for c in comps), grid.zeros())
-    groups["fins"] = sum((c.total for c in comps if c.is_fin), grid.zeros())
+    groups = {name: _added((getattr(c, name) for c in comps), grid) for name in GROUPS}
+    groups["base_on"] = _added((c.base_power_on for c in comps), grid)
+    groups["fins"] = _added((c.total for c in comps if c.is_fin), grid)
     off = groups["friction"] + groups["pressure"] + groups["base"] + groups["parasitic"]
     on = off - groups["base"] + groups["base_on"]
     cna_i = np.array([c.cna for c in comps])
