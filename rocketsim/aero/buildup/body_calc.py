@@ -102,10 +102,11 @@ def _normal_force(section: Section, ref: Reference, n_mach: int) -> tuple[np.nda
     return np.full(n_mach, cna), np.full(n_mach, xcp)
 
 
-def _pressure(section: Section, grid: Grid, ref: Reference) -> np.ndarray:
+def _pressure(section: Section, grid: Grid, ref: Reference) -> np.ndarray | None:
+    """The section's pressure drag against Mach (n_M,), None where it has none."""
     r0, r1 = section.r_fore, section.r_aft
     if section.kind == "tube" or abs(r1 - r0) < _TOL:
-        return np.zeros(grid.mach.size)
+        return None
     frontal = math.pi * abs(r1**2 - r0**2)
     fineness = section.length / (2.0 * abs(r1 - r0))
     if r1 > r0:  # a nose or a shoulder
@@ -127,11 +128,12 @@ def section_aero(section: Section, grid: Grid, ref: Reference) -> ComponentAero:
     friction = grid.full(cf * form * section.wet_area / ref.area)
     cna, xcp = _normal_force(section, ref, grid.mach.size)
     zero = grid.zeros()
+    pressure = _pressure(section, grid, ref)
     return ComponentAero(
         kind=section.kind,
         name=section.name,
         friction=friction,
-        pressure=grid.full(_pressure(section, grid, ref)),
+        pressure=zero if pressure is None else grid.full(pressure),
         base=zero,
         parasitic=zero,
         cna=cna,

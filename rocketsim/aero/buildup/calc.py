@@ -66,8 +66,16 @@ class Grid:
         return out
 
     def zeros(self) -> np.ndarray:
-        """An (n_M, n_R) array of zeros."""
-        return np.zeros(self.shape)
+        """The grid's (n_M, n_R) array of zeros: one read-only array, which every
+        component that carries nothing in a group shares (a fresh table per component
+        costs a new block of memory each; the tables' sum skips it)."""
+        return self._zero_table
+
+    @cached_property
+    def _zero_table(self) -> np.ndarray:
+        table = np.zeros(self.shape)
+        table.flags.writeable = False
+        return table
 
 
 @dataclass(frozen=True)

@@ -225,10 +225,15 @@ def aero_tables(
 
 
 def _added(arrays: Iterable[np.ndarray], grid: Grid) -> np.ndarray:
-    """0 + a₁ + a₂ + … in this order (as ``sum`` would add them), into one new array."""
-    total = grid.zeros()
+    """0 + a₁ + a₂ + … in this order (as ``sum`` would add them), into one new array.
+
+    The grid's shared zero table is skipped: adding +0 changes no partial sum of this
+    one, which starts at +0 and so is never −0 (IEEE round-to-nearest)."""
+    total = np.zeros(grid.shape)
+    zero = grid.zeros()
     for a in arrays:
-        total += a
+        if a is not zero:
+            total += a
     return total
 
 
