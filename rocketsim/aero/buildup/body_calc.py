@@ -125,7 +125,10 @@ def section_aero(section: Section, grid: Grid, ref: Reference) -> ComponentAero:
     x1 = section.x1 - ref.body_front
     cf = segment_cf(grid.re_per_m, section.roughness, x0, x1, grid.m2, grid.friction_factors)
     form = body_form_factor(ref.body_length, ref.diameter)
-    friction = grid.full(cf * form * section.wet_area / ref.area)
+    friction = cf * form  # then in place: (cf · form · A_wet) / A_ref, in that order
+    friction *= section.wet_area
+    friction /= ref.area
+    friction = grid.full(friction)
     cna, xcp = _normal_force(section, ref, grid.mach.size)
     zero = grid.zeros()
     pressure = _pressure(section, grid, ref)

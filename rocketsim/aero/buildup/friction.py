@@ -85,6 +85,8 @@ def plate_cf(re: np.ndarray, roughness_m: float, length_m: float, mach: np.ndarr
     smooth_k, rough_k = compressibility_factors(mach) if factors is None else factors
     smooth = smooth_cf(re) * smooth_k
     rough = rough_cf(roughness_m / length_m) * rough_k if length_m > 0.0 else 0.0 * smooth
+    if isinstance(smooth, np.ndarray):  # a fresh array already of the broadcast shape
+        return np.maximum(smooth, rough, out=smooth)  # in place: a table-sized temporary fewer
     return np.maximum(smooth, rough)
 
 
@@ -100,11 +102,17 @@ def segment_cf(re_per_m: np.ndarray, roughness_m: float, x0: float, x1: float, m
         return 0.0 * np.asarray(re_per_m) * np.asarray(mach)
     if factors is None:
         factors = compressibility_factors(mach)
-    far = x1 * plate_cf(re_per_m * x1, roughness_m, x1, mach, factors)
+    # In place on the fresh arrays plate_cf returns, the same operations in the same order.
+    far = plate_cf(re_per_m * x1, roughness_m, x1, mach, factors)
+    far *= x1
     if x0 <= 0.0:
-        return far / x1
-    near = x0 * plate_cf(re_per_m * x0, roughness_m, x0, mach, factors)
-    return (far - near) / (x1 - x0)
+        far /= x1
+        return far
+    near = plate_cf(re_per_m * x0, roughness_m, x0, mach, factors)
+    near *= x0
+    far -= near
+    far /= x1 - x0
+    return far
 
 
 def body_form_factor(length_m: float, diameter_m: float) -> float:
