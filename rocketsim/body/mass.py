@@ -137,8 +137,9 @@ def shell_of_revolution(mass: float, x: np.ndarray, r: np.ndarray) -> PartInerti
         return PartInertia(mass, float(np.mean(x)), 0.0, 0.0)
     dm = mass * area / total_area
     cg = float(np.dot(dm, x_mid) / mass) if mass > 0 else float(np.dot(area, x_mid) / total_area)
-    i_roll = float(np.dot(dm, r_mid**2))
-    i_pitch = float(np.dot(dm, r_mid**2 / 2.0 + dx**2 / 12.0 + (x_mid - cg) ** 2))
+    r2 = r_mid**2
+    i_roll = float(np.dot(dm, r2))
+    i_pitch = float(np.dot(dm, r2 / 2.0 + dx**2 / 12.0 + (x_mid - cg) ** 2))
     return PartInertia(mass, cg, i_pitch, i_roll)
 
 

@@ -76,7 +76,7 @@ def single_fin_cna(mach: np.ndarray, pf: Planform, a_ref: float) -> np.ndarray:
         return np.zeros_like(m)
     h = 1e-5
     sub_v = float(_diederich(np.array(CNA_SUBSONIC), pf, a_ref))
-    sub_d = float((_diederich(np.array(CNA_SUBSONIC), pf, a_ref) - _diederich(np.array(CNA_SUBSONIC - h), pf, a_ref)) / h)
+    sub_d = float((sub_v - _diederich(np.array(CNA_SUBSONIC - h), pf, a_ref)) / h)
     sup_v = float(_linear_theory(np.array(CNA_SUPERSONIC), pf, a_ref))
     sup_d = float((_linear_theory(np.array(CNA_SUPERSONIC + h), pf, a_ref) - sup_v) / h)
     blend = hermite(m, CNA_SUBSONIC, CNA_SUPERSONIC, sub_v, sup_v, sub_d, sup_d)
@@ -131,27 +131,32 @@ def _cp_supersonic(mach: np.ndarray, ar: float) -> np.ndarray:
     return (arb - 0.67) / (2.0 * arb - 1.0)
 
 
+def _polynomial_row(m: float, derivative: int) -> list[float]:
+    """d^derivative/dM^derivative of (1, M, M², …, M⁵) at ``m``."""
+    out = []
+    for k in range(6):
+        if k < derivative:
+            out.append(0.0)
+        else:
+            out.append(math.factorial(k) / math.factorial(k - derivative) * m ** (k - derivative))
+    return out
+
+
+#: The conditions the CP blend meets, (Mach, derivative): value and slope at CP_SUBSONIC;
+#: value, slope and zero second and third derivatives at CP_SUPERSONIC (module docstring).
+_CP_CONDITIONS = ((CP_SUBSONIC, 0), (CP_SUBSONIC, 1), (CP_SUPERSONIC, 0), (CP_SUPERSONIC, 1),
+                  (CP_SUPERSONIC, 2), (CP_SUPERSONIC, 3))
+#: Their matrix: it depends on the two Mach numbers only, so it is built once.
+_CP_MATRIX = np.array([_polynomial_row(m, d) for m, d in _CP_CONDITIONS])
+_CP_MATRIX.flags.writeable = False
+
+
 def _cp_polynomial(ar: float) -> np.ndarray:
     """Coefficients (low order first) of the fifth-order CP blend (module docstring)."""
     m2, h = CP_SUPERSONIC, 1e-4
     f = lambda m: float(_cp_supersonic(np.array(m), ar))  # noqa: E731 - a local shorthand
     f0, f1 = f(m2), (f(m2 + h) - f(m2 - h)) / (2 * h)
-    rows, rhs = [], []
-    m1 = CP_SUBSONIC
-
-    def row(m: float, derivative: int) -> list[float]:
-        out = []
-        for k in range(6):
-            if k < derivative:
-                out.append(0.0)
-            else:
-                out.append(math.factorial(k) / math.factorial(k - derivative) * m ** (k - derivative))
-        return out
-
-    for m, d, v in ((m1, 0, 0.25), (m1, 1, 0.0), (m2, 0, f0), (m2, 1, f1), (m2, 2, 0.0), (m2, 3, 0.0)):
-        rows.append(row(m, d))
-        rhs.append(v)
-    return np.linalg.solve(np.array(rows), np.array(rhs))
+    return np.linalg.solve(_CP_MATRIX, np.array([0.25, 0.0, f0, f1, 0.0, 0.0]))
 
 
 def cp_fraction(mach: np.ndarray, ar: float) -> np.ndarray:

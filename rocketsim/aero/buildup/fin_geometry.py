@@ -95,12 +95,14 @@ def planform(outline: np.ndarray) -> Planform:
     all_lead, all_trail = _edges_at(poly, stations)
     lead, trail = all_lead[:STRIPS], all_trail[:STRIPS]
     chord = trail - lead
-    strip_area = float(np.sum(chord) * dy)
-    mac = float(np.sum(chord**2) * dy) / strip_area
-    mac_y = float(np.sum(ys * chord) * dy) / strip_area
-    mac_x = float(np.sum(lead * chord) * dy) / strip_area
+    # Sums and means as the array methods (np.sum's and np.mean's own reductions, without
+    # their wrappers); differences of neighbours as np.diff forms them.
+    strip_area = float(chord.sum() * dy)
+    mac = float((chord**2).sum() * dy) / strip_area
+    mac_y = float((ys * chord).sum() * dy) / strip_area
+    mac_x = float((lead * chord).sum() * dy) / strip_area
     mid = 0.5 * (lead + trail)
-    cos_mid = float(np.mean(dy / np.hypot(np.diff(mid), dy))) if STRIPS > 1 else 1.0
-    cos_lead = float(np.mean(dy / np.hypot(np.diff(lead), dy))) if STRIPS > 1 else 1.0
+    cos_mid = float((dy / np.hypot(mid[1:] - mid[:-1], dy)).mean()) if STRIPS > 1 else 1.0
+    cos_lead = float((dy / np.hypot(lead[1:] - lead[:-1], dy)).mean()) if STRIPS > 1 else 1.0
     root, tip = all_trail[STRIPS:] - all_lead[STRIPS:]
     return Planform(area, span, mac, mac_y, mac_x, cos_mid, cos_lead, float(root), float(max(tip, 0.0)))
