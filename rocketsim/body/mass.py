@@ -127,11 +127,11 @@ def shell_of_revolution(mass: float, x: np.ndarray, r: np.ndarray) -> PartInerti
     own pitch m (r²/2 + Δx²/12) (a ring about a diameter plus its axial spread), plus the
     parallel-axis term.
     """
-    dx = np.diff(x)
-    slant = np.hypot(dx, np.diff(r))
+    dx = x[1:] - x[:-1]  # np.diff's own subtraction, without its wrapper
+    slant = np.hypot(dx, r[1:] - r[:-1])
     r_mid = 0.5 * (r[1:] + r[:-1])
     area = math.pi * 2.0 * r_mid * slant
-    total_area = float(np.sum(area))
+    total_area = float(area.sum())
     x_mid = 0.5 * (x[1:] + x[:-1])
     if total_area <= 0.0:
         return PartInertia(mass, float(np.mean(x)), 0.0, 0.0)

@@ -93,8 +93,8 @@ class Section:
     # section's samples do not change.
     @cached_property
     def _dx(self) -> np.ndarray:
-        """Widths of the sample intervals, m."""
-        return np.diff(self.x)
+        """Widths of the sample intervals, m (np.diff's subtraction, without its wrapper)."""
+        return self.x[1:] - self.x[:-1]
 
     def _trapezoid(self, y: np.ndarray) -> float:
         """∫y dx over the samples by the trapezoid rule (``np.trapezoid`` on the cached
@@ -104,8 +104,8 @@ class Section:
     @cached_property
     def wet_area(self) -> float:
         """Outer surface area in m² (∫2πr√(1 + r′²)dx)."""
-        ds = np.hypot(self._dx, np.diff(self.r))
-        return float(np.sum(np.pi * (self.r[1:] + self.r[:-1]) * ds))
+        ds = np.hypot(self._dx, self.r[1:] - self.r[:-1])
+        return float((np.pi * (self.r[1:] + self.r[:-1]) * ds).sum())
 
     @cached_property
     def volume(self) -> float:
