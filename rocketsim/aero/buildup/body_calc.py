@@ -123,7 +123,8 @@ def section_aero(section: Section, grid: Grid, ref: Reference) -> ComponentAero:
     """A nose, transition or tube section's :class:`ComponentAero`."""
     x0 = section.x0 - ref.body_front
     x1 = section.x1 - ref.body_front
-    cf = segment_cf(grid.re_per_m, section.roughness, x0, x1, grid.m2, grid.friction_factors)
+    cf = segment_cf(grid.re_per_m, section.roughness, x0, x1, grid.m2,
+                    plate=lambda x: grid.plate_cf(section.roughness, x))
     form = body_form_factor(ref.body_length, ref.diameter)
     friction = cf * form  # then in place: (cf · form · A_wet) / A_ref, in that order
     friction *= section.wet_area

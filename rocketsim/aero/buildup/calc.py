@@ -20,7 +20,7 @@ from functools import cached_property
 
 import numpy as np
 
-from rocketsim.aero.buildup.friction import compressibility_factors
+from rocketsim.aero.buildup.friction import compressibility_factors, plate_cf
 
 
 @dataclass(frozen=True, eq=False)
@@ -53,6 +53,24 @@ class Grid:
         """The skin friction's (smooth, rough) compressibility multipliers on ``m2``
         (:func:`rocketsim.aero.buildup.friction.compressibility_factors`), (n_M, 1) each."""
         return compressibility_factors(self.m2)
+
+    def plate_cf(self, roughness_m: float, length_m: float) -> np.ndarray:
+        """Mean skin-friction coefficient (n_M, n_R) of a plate ``length_m`` long with
+        roughness ``roughness_m`` (m) at Re = ``re_per_m``·length
+        (:func:`rocketsim.aero.buildup.friction.plate_cf`). Read-only, and found once per
+        (roughness, length) on this grid: neighbouring body sections meet at one station,
+        and the fins take the rocket's length, where the body's last section ends."""
+        key = (float(roughness_m), float(length_m))
+        cf = self._plates.get(key)
+        if cf is None:
+            cf = plate_cf(self.re_per_m * length_m, roughness_m, length_m, self.m2, self.friction_factors)
+            cf.flags.writeable = False
+            self._plates[key] = cf
+        return cf
+
+    @cached_property
+    def _plates(self) -> dict[tuple[float, float], np.ndarray]:
+        return {}
 
     def full(self, values: np.ndarray | float) -> np.ndarray:
         """``values`` (a scalar, (n_M,) or (n_M, n_R)) broadcast to an (n_M, n_R) array."""

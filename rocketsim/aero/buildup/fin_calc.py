@@ -26,7 +26,7 @@ import numpy as np
 import rocketsim.aero.buildup.fin_aero as fin_aero
 from rocketsim.aero.buildup.calc import ComponentAero, Grid, Reference
 from rocketsim.aero.buildup.fin_geometry import Planform, fin_outline, planform
-from rocketsim.aero.buildup.friction import fin_form_factor, plate_cf
+from rocketsim.aero.buildup.friction import fin_form_factor
 from rocketsim.values.parts import FinSet
 
 _JUNCTION_A, _JUNCTION_B = 0.75, 0.0003
@@ -43,8 +43,9 @@ def junction_interference_cd(thickness: float, root_chord: float) -> float:
 def fin_friction_cf(grid: Grid, roughness: float, ref: Reference) -> np.ndarray:
     """Mean C_f of a fin's surface, (n_M, n_R): the flat-plate value at the rocket's
     Reynolds number with relative roughness ``roughness``/L, L = the configuration's length
-    ``ref.length`` m (OpenRocket technical documentation, §3.4.2; see the module docstring)."""
-    return plate_cf(grid.re_per_m * ref.length, roughness, ref.length, grid.m2, grid.friction_factors)
+    ``ref.length`` m (OpenRocket technical documentation, §3.4.2; see the module docstring).
+    Read-only: the grid's own (:meth:`~rocketsim.aero.buildup.calc.Grid.plate_cf`)."""
+    return grid.plate_cf(roughness, ref.length)
 
 
 def finset_aero(fin: FinSet, body_radius: float, roughness: float, profile: str,

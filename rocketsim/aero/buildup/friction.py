@@ -29,6 +29,8 @@ the nose tip) carries the plate drag between the two stations, D ∝ x₁ C_f(x�
 
 from __future__ import annotations
 
+from typing import Callable
+
 import numpy as np
 
 RE_TRANSITION = 5.0e5  # smooth flat-plate transition (Schlichting 1979 ch. 21)
@@ -91,26 +93,26 @@ def plate_cf(re: np.ndarray, roughness_m: float, length_m: float, mach: np.ndarr
 
 
 def segment_cf(re_per_m: np.ndarray, roughness_m: float, x0: float, x1: float, mach: np.ndarray,
-               factors: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+               factors: tuple[np.ndarray, np.ndarray] | None = None,
+               plate: Callable[[float], np.ndarray] | None = None) -> np.ndarray:
     """Mean C_f over stations x0 … x1 m of a boundary layer that starts at x = 0.
 
     ``re_per_m`` is V/ν (1/m). The drag of a plate of length x is ∝ x C_f(x), so the
     stretch [x0, x1] carries (x1 C_f(x1) − x0 C_f(x0))/(x1 − x0). ``factors`` as in
-    :func:`plate_cf`.
+    :func:`plate_cf`; ``plate``, when given, is C_f(x) for these arguments already
+    (a table grid's :meth:`~rocketsim.aero.buildup.calc.Grid.plate_cf`, found once per station).
     """
     if x1 <= x0:
         return 0.0 * np.asarray(re_per_m) * np.asarray(mach)
-    if factors is None:
-        factors = compressibility_factors(mach)
-    # In place on the fresh arrays plate_cf returns, the same operations in the same order.
-    far = plate_cf(re_per_m * x1, roughness_m, x1, mach, factors)
-    far *= x1
+    if plate is None:
+        if factors is None:
+            factors = compressibility_factors(mach)
+        plate = lambda x: plate_cf(re_per_m * x, roughness_m, x, mach, factors)  # noqa: E731
+    far = plate(x1) * x1  # a new array (a plate's may be shared), then in place
     if x0 <= 0.0:
         far /= x1
         return far
-    near = plate_cf(re_per_m * x0, roughness_m, x0, mach, factors)
-    near *= x0
-    far -= near
+    far -= plate(x0) * x0
     far /= x1 - x0
     return far
 

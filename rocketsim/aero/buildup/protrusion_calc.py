@@ -36,7 +36,6 @@ import rocketsim.aero.buildup.fin_aero as fin_aero
 from rocketsim.aero.buildup.calc import ComponentAero, Grid, Reference, no_normal_force
 from rocketsim.aero.buildup.fin_calc import fin_friction_cf
 from rocketsim.aero.buildup.flow import base_cd, stagnation_cd
-from rocketsim.aero.buildup.friction import plate_cf
 from rocketsim.values.parts import LaunchLug, RailButton, TubeFins
 
 
@@ -54,7 +53,7 @@ def launch_lug_aero(lug: LaunchLug, roughness: float, grid: Grid, ref: Reference
     length, d_o, d_i = float(lug.length), float(lug.outer_diameter), float(lug.inner_diameter)
     mult, area = lug_cd_area(length, d_o, d_i)
     parasitic = grid.full(count * mult * stagnation_cd(grid.mach) * area / ref.area)
-    cf = plate_cf(grid.re_per_m * length, roughness, length, grid.m2, grid.friction_factors)
+    cf = grid.plate_cf(roughness, length)
     friction = grid.full(count * cf * math.pi * d_o * length / ref.area)
     cna, xcp = no_normal_force(grid, float(lug.position) + 0.5 * length)
     zero = grid.zeros()
