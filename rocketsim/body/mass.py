@@ -158,9 +158,17 @@ def _nose_inertia(nose: Nose, samples: int = 2000) -> PartInertia:
     return shell_of_revolution(nose.mass, nose.position + xi * nose.length, r)
 
 
+@functools.cache
+def _even_stations(n: int) -> np.ndarray:
+    """``n`` even stations ξ in [0, 1], read-only (the same for every transition)."""
+    xi = np.linspace(0.0, 1.0, n)
+    xi.flags.writeable = False
+    return xi
+
+
 def _transition_inertia(part: Transition) -> PartInertia:
     # One frustum integrated exactly would need more points; 200 sub-frusta are plenty.
-    xi = np.linspace(0.0, 1.0, 201)
+    xi = _even_stations(201)
     rs = np.asarray(geometry.transition_diameter(part, xi), dtype=float) / 2.0
     return shell_of_revolution(part.mass, part.position + xi * part.length, rs)
 

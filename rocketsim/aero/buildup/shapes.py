@@ -35,15 +35,15 @@ def _nose_radius(shape: str, length: float, radius: float, xi: np.ndarray, expon
 
 def part_radius(part: object, x: np.ndarray) -> np.ndarray:
     """Outer radius in m of body part ``part`` at stations ``x`` (m from the nose tip)."""
-    kind = getattr(part, "type", "")
-    length = float(getattr(part, "length"))
+    kind = part.type
+    if kind == "tube":  # constant radius: no need for the stations' fractions
+        return np.full_like(np.asarray(x, dtype=float), part.outer_diameter / 2.0)
+    length = float(part.length)
     xi = np.clip((np.asarray(x, dtype=float) - part.position) / length, 0.0, 1.0)
     if kind == "nose":
         return _nose_radius(part.shape, length, part.diameter / 2.0, xi, part.exponent)
     if kind in ("transition", "cone_transition"):
         return np.asarray(geometry.transition_diameter(part, xi), dtype=float) / 2.0
-    if kind == "tube":
-        return np.full_like(xi, part.outer_diameter / 2.0)
     return np.full_like(xi, part.diameter / 2.0)
 
 
@@ -72,7 +72,7 @@ class Section:
     @property
     def name(self) -> str:
         """The part's name."""
-        return str(getattr(self.part, "name", ""))
+        return str(self.part.name)
 
     @property
     def length(self) -> float:
