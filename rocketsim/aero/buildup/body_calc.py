@@ -102,10 +102,11 @@ def _normal_force(section: Section, ref: Reference, n_mach: int) -> tuple[np.nda
     return np.full(n_mach, cna), np.full(n_mach, xcp)
 
 
-def _pressure(section: Section, grid: Grid, ref: Reference) -> np.ndarray:
+def _pressure(section: Section, grid: Grid, ref: Reference) -> np.ndarray | None:
+    """The section's pressure drag against Mach (n_M,), None where it has none."""
     r0, r1 = section.r_fore, section.r_aft
     if section.kind == "tube" or abs(r1 - r0) < _TOL:
-        return np.zeros(grid.mach.size)
+        return None
     frontal = math.pi * abs(r1**2 - r0**2)
     fineness = section.length / (2.0 * abs(r1 - r0))
     if r1 > r0:  # a nose or a shoulder
@@ -122,16 +123,21 @@ def section_aero(section: Section, grid: Grid, ref: Reference) -> ComponentAero:
     """A nose, transition or tube section's :class:`ComponentAero`."""
     x0 = section.x0 - ref.body_front
     x1 = section.x1 - ref.body_front
-    cf = segment_cf(grid.re_per_m, section.roughness, x0, x1, grid.m2)
+    cf = segment_cf(grid.re_per_m, section.roughness, x0, x1, grid.m2,
+                    plate=lambda x: grid.plate_cf(section.roughness, x))
     form = body_form_factor(ref.body_length, ref.diameter)
-    friction = grid.full(cf * form * section.wet_area / ref.area)
+    friction = cf * form  # then in place: (cf · form · A_wet) / A_ref, in that order
+    friction *= section.wet_area
+    friction /= ref.area
+    friction = grid.full(friction)
     cna, xcp = _normal_force(section, ref, grid.mach.size)
     zero = grid.zeros()
+    pressure = _pressure(section, grid, ref)
     return ComponentAero(
         kind=section.kind,
         name=section.name,
         friction=friction,
-        pressure=grid.full(_pressure(section, grid, ref)),
+        pressure=zero if pressure is None else grid.full(pressure),
         base=zero,
         parasitic=zero,
         cna=cna,

@@ -16,8 +16,11 @@ whose own running length is ℓ sees Re·ℓ/L_ref.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
+
+from rocketsim.aero.buildup.friction import compressibility_factors, plate_cf
 
 
 @dataclass(frozen=True, eq=False)
@@ -33,26 +36,64 @@ class Grid:
         """(n_M, n_R)."""
         return (self.mach.size, self.log10_re.size)
 
-    @property
+    # The derived axes below are cached: every component's calculator reads them, and the
+    # axes of a frozen grid do not change.
+    @cached_property
     def m2(self) -> np.ndarray:
         """Mach as an (n_M, 1) column, to broadcast against the Reynolds axis."""
         return self.mach[:, None]
 
-    @property
+    @cached_property
     def re_per_m(self) -> np.ndarray:
         """V/ν in 1/m as a (1, n_R) row: a running length ℓ has Re = ``re_per_m``·ℓ."""
         return (10.0 ** self.log10_re / self.l_ref)[None, :]
+
+    @cached_property
+    def friction_factors(self) -> tuple[np.ndarray, np.ndarray]:
+        """The skin friction's (smooth, rough) compressibility multipliers on ``m2``
+        (:func:`rocketsim.aero.buildup.friction.compressibility_factors`), (n_M, 1) each."""
+        return compressibility_factors(self.m2)
+
+    def plate_cf(self, roughness_m: float, length_m: float) -> np.ndarray:
+        """Mean skin-friction coefficient (n_M, n_R) of a plate ``length_m`` long with
+        roughness ``roughness_m`` (m) at Re = ``re_per_m``·length
+        (:func:`rocketsim.aero.buildup.friction.plate_cf`). Read-only, and found once per
+        (roughness, length) on this grid: neighbouring body sections meet at one station,
+        and the fins take the rocket's length, where the body's last section ends."""
+        key = (float(roughness_m), float(length_m))
+        cf = self._plates.get(key)
+        if cf is None:
+            cf = plate_cf(self.re_per_m * length_m, roughness_m, length_m, self.m2, self.friction_factors)
+            cf.flags.writeable = False
+            self._plates[key] = cf
+        return cf
+
+    @cached_property
+    def _plates(self) -> dict[tuple[float, float], np.ndarray]:
+        return {}
 
     def full(self, values: np.ndarray | float) -> np.ndarray:
         """``values`` (a scalar, (n_M,) or (n_M, n_R)) broadcast to an (n_M, n_R) array."""
         v = np.asarray(values, dtype=float)
         if v.ndim == 1:
             v = v[:, None]
-        return np.ascontiguousarray(np.broadcast_to(v, self.shape), dtype=float)
+        if v.shape == self.shape and v.flags.c_contiguous:
+            return v
+        out = np.empty(self.shape)
+        out[...] = v
+        return out
 
     def zeros(self) -> np.ndarray:
-        """An (n_M, n_R) array of zeros."""
-        return np.zeros(self.shape)
+        """The grid's (n_M, n_R) array of zeros: one read-only array, which every
+        component that carries nothing in a group shares (a fresh table per component
+        costs a new block of memory each; the tables' sum skips it)."""
+        return self._zero_table
+
+    @cached_property
+    def _zero_table(self) -> np.ndarray:
+        table = np.zeros(self.shape)
+        table.flags.writeable = False
+        return table
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,8 @@ the nose tip) carries the plate drag between the two stations, D ∝ x₁ C_f(x�
 
 from __future__ import annotations
 
+from typing import Callable
+
 import numpy as np
 
 RE_TRANSITION = 5.0e5  # smooth flat-plate transition (Schlichting 1979 ch. 21)
@@ -75,28 +77,44 @@ def compressibility_factors(mach: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return smooth, rough
 
 
-def plate_cf(re: np.ndarray, roughness_m: float, length_m: float, mach: np.ndarray) -> np.ndarray:
+def plate_cf(re: np.ndarray, roughness_m: float, length_m: float, mach: np.ndarray,
+             factors: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """Mean C_f of a plate of ``length_m`` with roughness height ``roughness_m`` (m) at
-    Reynolds number ``re`` (on that length) and Mach ``mach`` (broadcast together)."""
-    smooth_k, rough_k = compressibility_factors(mach)
+    Reynolds number ``re`` (on that length) and Mach ``mach`` (broadcast together).
+
+    ``factors``: :func:`compressibility_factors` of ``mach`` when the caller already has
+    them (a table's every surface shares one Mach axis), else computed here."""
+    smooth_k, rough_k = compressibility_factors(mach) if factors is None else factors
     smooth = smooth_cf(re) * smooth_k
     rough = rough_cf(roughness_m / length_m) * rough_k if length_m > 0.0 else 0.0 * smooth
+    if isinstance(smooth, np.ndarray):  # a fresh array already of the broadcast shape
+        return np.maximum(smooth, rough, out=smooth)  # in place: a table-sized temporary fewer
     return np.maximum(smooth, rough)
 
 
-def segment_cf(re_per_m: np.ndarray, roughness_m: float, x0: float, x1: float, mach: np.ndarray) -> np.ndarray:
+def segment_cf(re_per_m: np.ndarray, roughness_m: float, x0: float, x1: float, mach: np.ndarray,
+               factors: tuple[np.ndarray, np.ndarray] | None = None,
+               plate: Callable[[float], np.ndarray] | None = None) -> np.ndarray:
     """Mean C_f over stations x0 … x1 m of a boundary layer that starts at x = 0.
 
     ``re_per_m`` is V/ν (1/m). The drag of a plate of length x is ∝ x C_f(x), so the
-    stretch [x0, x1] carries (x1 C_f(x1) − x0 C_f(x0))/(x1 − x0).
+    stretch [x0, x1] carries (x1 C_f(x1) − x0 C_f(x0))/(x1 − x0). ``factors`` as in
+    :func:`plate_cf`; ``plate``, when given, is C_f(x) for these arguments already
+    (a table grid's :meth:`~rocketsim.aero.buildup.calc.Grid.plate_cf`, found once per station).
     """
     if x1 <= x0:
         return 0.0 * np.asarray(re_per_m) * np.asarray(mach)
-    far = x1 * plate_cf(re_per_m * x1, roughness_m, x1, mach)
+    if plate is None:
+        if factors is None:
+            factors = compressibility_factors(mach)
+        plate = lambda x: plate_cf(re_per_m * x, roughness_m, x, mach, factors)  # noqa: E731
+    far = plate(x1) * x1  # a new array (a plate's may be shared), then in place
     if x0 <= 0.0:
-        return far / x1
-    near = x0 * plate_cf(re_per_m * x0, roughness_m, x0, mach)
-    return (far - near) / (x1 - x0)
+        far /= x1
+        return far
+    far -= plate(x0) * x0
+    far /= x1 - x0
+    return far
 
 
 def body_form_factor(length_m: float, diameter_m: float) -> float:
