@@ -55,7 +55,7 @@ def motors_flown(result) -> list[dict[str, Any]]:
     apogee.
     """
     out: list[dict[str, Any]] = []
-    for name, path in stage_legs(result).items():
+    for path in stage_legs(result).values():
         own = path[-1].config
         apogee_t = coast_apogee_time(path)
         for mount in own.mounts:
@@ -65,7 +65,9 @@ def motors_flown(result) -> list[dict[str, Any]]:
             delay = mount.ejection_delay
             entry: dict[str, Any] = {
                 "designation": f"{mount.motor.manufacturer} {mount.motor.code}".strip(),
-                "stage": name,
+                # the stage as the mission names it, as deployments[] name it (a single
+                # stage's leg is "main" whatever the stage is called)
+                "stage": own.name,
                 "count": int(mount.count),
                 "delay_s": _r(delay, 3) if delay is not None and math.isfinite(delay) else None,
                 "optimum_delay_s": _r(optimum, 2),

@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 import tomli_w
 
+from rocketsim.flight.summary import flight_summary
 from rocketsim.flight.fly import fly, prepare
 from rocketsim.mission.loader import load_mission, parse_mission
 from rocketsim.values.stage_roles import ToolboxRole, is_lone_stage, leg_names, stack_name, toolbox_role
@@ -62,6 +63,10 @@ def test_side_bodies_folded_into_one_stage_keep_its_name_on_the_configuration_on
     assert list(prepared.configurations) == ["main"] and prepared.configurations["main"].name == "core"
     result = fly(prepared)
     assert [leg.name for leg in result.legs] == ["main"] and result.legs[0].config.name == "core"
+    # summary.json names the stage one way: its motors and its canopies both by "core"
+    summary = flight_summary(result)
+    assert {m["stage"] for m in summary["motors"]} == {"core"}
+    assert {d["stage"] for d in summary["deployments"]} == {"core"}
 
 
 @pytest.mark.parametrize("name", ["camdart", "blackstreak"])
