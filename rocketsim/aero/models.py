@@ -21,11 +21,6 @@ from rocketsim.values.mission import AeroOverrides
 from rocketsim.values.parts import Part
 
 
-def _buildup(parts: tuple[Part, ...], finish: float, nozzles: tuple[Nozzle, ...], side_boosters: SideBoosters,
-             aero_count: int) -> AeroModel:
-    return buildup_model(parts, finish, nozzles, side_boosters, aero_count)
-
-
 def _datcom(parts: tuple[Part, ...], finish: float, nozzles: tuple[Nozzle, ...], side_boosters: SideBoosters,
             aero_count: int) -> AeroModel:
     # The toolbox's method knows neither surface finish, nozzles nor side bodies.
@@ -34,7 +29,7 @@ def _datcom(parts: tuple[Part, ...], finish: float, nozzles: tuple[Nozzle, ...],
 
 #: ``aero.model`` → builder (parts, finish m, nozzles, side boosters, coefficient count).
 AERO_MODELS: dict[str, Callable[[tuple[Part, ...], float, tuple[Nozzle, ...], SideBoosters, int], AeroModel]] = {
-    "buildup": _buildup,
+    "buildup": buildup_model,
     "datcom": _datcom,
 }
 

@@ -30,7 +30,8 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from rocketsim.errors import InputError
-from rocketsim.importers.rkt import ImportedPart, RocksimDesign, StageDesign, parse_rkt, parse_rkt_root
+from rocketsim.importers.rkt import parse_rkt, parse_rkt_root
+from rocketsim.importers.rkt_design import ImportedPart, RocksimDesign, StageDesign
 from rocketsim.importers.rkt_pods import pod_sets
 from rocketsim.values.mission import MassOverrides, Recovery, Stage
 from rocketsim.mission.writer import MissionPlan, StagePlan, mission_toml, part_count, part_entry_of

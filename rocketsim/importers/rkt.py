@@ -35,7 +35,8 @@ from pathlib import Path
 
 from rocketsim.errors import InputError, Problem
 from rocketsim.importers.ork_xml import safe_xml_root
-from rocketsim.importers.rkt_design import (UNIT_FACTORS, FIELD_UNITS, STAGE_ELEMENTS, ImportedPart, MotorMountInfo, PodDesign, StageDesign, RocksimDesign, PartSkipped, Reader)  # noqa: F401 (re-exported)
+from rocketsim.importers.rkt_design import (FIELD_UNITS, STAGE_ELEMENTS, UNIT_FACTORS, PartSkipped, Reader, RocksimDesign,
+                                           StageDesign)
 from rocketsim.values.mission import MassOverrides
 from rocketsim.values.parts import Part
 from rocketsim.values.stage_roles import ToolboxRole

@@ -10,10 +10,10 @@ from the root's leading edge (with the equivalent trapezoid filled in for the
 trapezoid-only methods), inner tubes, rings (centering rings, bulkheads, engine blocks),
 mass objects, parachutes, launch lugs, tube fins and streamers become those rocketsim
 parts; an external pod with a body of its own (nose, tube or transition) is built on its
-own axis as a :class:`~rocketsim.importers.rkt.PodDesign` of the stage (its recovery devices
+own axis as a :class:`~rocketsim.importers.rkt_design.PodDesign` of the stage (its recovery devices
 and any pod inside it mass only; the importer makes twins a set of pods); ring tails and
 pods without a body stay mass. Values arrive in SI from
-:class:`~rocketsim.importers.rkt.Reader`; positions in m from the nose tip of the stacked rocket.
+:class:`~rocketsim.importers.rkt_design.Reader`; positions in m from the nose tip of the stacked rocket.
 """
 
 from __future__ import annotations

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, replace
 
-from rocketsim.importers.rkt import ImportedPart, PodDesign, StageDesign
+from rocketsim.importers.rkt_design import ImportedPart, PodDesign, StageDesign
 from rocketsim.body.mass import part_inertia
 from rocketsim.values.parts import Parachute, PointMass, Streamer
 

@@ -8,7 +8,7 @@ here with its motor mount; every other part placed from its parent :class:`Frame
 :class:`~rocketsim.importers.rkt_parts.StageWalker` fills in); Rocksim's stored mass and CG
 of each part kept, on the part when its own CG agrees with Rocksim's, else as a point mass
 at Rocksim's CG; and the mass-only fallbacks (unknown or unmodelled parts, parts inside a
-pod). Values arrive in SI from :class:`~rocketsim.importers.rkt.Reader`; positions in m from
+pod). Values arrive in SI from :class:`~rocketsim.importers.rkt_design.Reader`; positions in m from
 the nose tip of the stacked rocket.
 """
 
@@ -20,7 +20,7 @@ from dataclasses import dataclass, replace
 from typing import Callable, Iterator
 
 from rocketsim.importers import rkt_geometry as geo
-from rocketsim.importers.rkt import ImportedPart, MotorMountInfo, PartSkipped, PodDesign, Reader, StageDesign
+from rocketsim.importers.rkt_design import ImportedPart, MotorMountInfo, PartSkipped, PodDesign, Reader, StageDesign
 from rocketsim.values.parts import Nose, Part, PointMass, Transition, Tube
 
 EXTERNAL: tuple[str, ...] = ("NoseCone", "BodyTube", "Transition")
