@@ -29,7 +29,7 @@ MISSION = REPO / "missions" / "clv2s1_k660.toml"
 
 
 def _cli(n: int, jobs: int | None, out: Path) -> float:
-    cmd = [sys.executable, "-c", "from rocketsim.cli.main import main; main()", "monte", str(MISSION), "-n", str(n), "--seed", "1",
+    cmd = [sys.executable, "-c", "from rocketsim.cli.entry import main; main()", "monte", str(MISSION), "-n", str(n), "--seed", "1",
            "-o", str(out), "--quiet"]
     if jobs:
         cmd += ["--jobs", str(jobs)]
@@ -39,7 +39,7 @@ def _cli(n: int, jobs: int | None, out: Path) -> float:
 
 
 def _fly(out: Path) -> float:
-    cmd = [sys.executable, "-c", "from rocketsim.cli.main import main; main()", "fly", str(MISSION), "-o", str(out),
+    cmd = [sys.executable, "-c", "from rocketsim.cli.entry import main; main()", "fly", str(MISSION), "-o", str(out),
            "--quiet", "--force"]
     start = time.perf_counter()
     subprocess.run(cmd, check=True, cwd=REPO)

@@ -42,13 +42,13 @@ def counts(mission_path: Path) -> collections.Counter:
     from numba import config
 
     assert config.DISABLE_JIT, "counts need NUMBA_DISABLE_JIT=1 before numba is imported"
-    from rocketsim.flight import dynamics, integrator, tables
+    from rocketsim.flight import dynamics, integrator, kernel, tables
     from rocketsim.flight.fly import fly, prepare
     from rocketsim.mission.loader import load_mission
 
     c: collections.Counter = collections.Counter()
     prepared = prepare(load_mission(mission_path))
-    integrate = integrator.integrate
+    integrate = kernel.integrate  # with the JIT disabled: the integrator's Python
 
     def integrate_counted(*args):
         out = integrate(*args)
@@ -57,7 +57,7 @@ def counts(mission_path: Path) -> collections.Counter:
         c["steps accepted (samples stored)"] += len(out[0]) - 1
         return out
 
-    integrator.integrate = integrate_counted
+    kernel.integrate = integrate_counted
     _counted(integrator, "_rhs", c, "derivative evaluations (all)")
     _counted(integrator, "_dense", c, "dense-output evaluations (events)")
     _counted(integrator, "_locate", c, "event root findings")
@@ -66,21 +66,21 @@ def counts(mission_path: Path) -> collections.Counter:
         for name in ("segment", "_bracket", "row_weights"):
             if hasattr(mod, name):
                 _counted(mod, name, c, "table look-ups (row searches)")
-    diagnostics = integrator.diagnostics
+    diagnostics = kernel.diagnostics
 
     def diagnostics_counted(kind, ts, *rest):
         c["output assembly: diagnostics calls"] += 1
         c["output assembly: diagnostics rows"] += ts.shape[0]
         return diagnostics(kind, ts, *rest)
 
-    integrator.diagnostics = diagnostics_counted
+    kernel.diagnostics = diagnostics_counted
     fly(prepared)
     return c
 
 
 def timing(mission_path: Path, repeat: int = 30) -> dict[str, float]:
     """Median wall split of ``fly(prepared)`` with the compiled kernel, ms."""
-    from rocketsim.flight import integrator
+    from rocketsim.flight import kernel
     from rocketsim.flight.fly import fly, prepare
     from rocketsim.mission.loader import load_mission
 
@@ -97,9 +97,9 @@ def timing(mission_path: Path, repeat: int = 30) -> dict[str, float]:
             return out
         return wrapper
 
-    originals = integrator.integrate, integrator.diagnostics
-    integrator.integrate = timed("integrate", originals[0])
-    integrator.diagnostics = timed("diagnostics", originals[1])
+    originals = kernel.integrate, kernel.diagnostics
+    kernel.integrate = timed("integrate", originals[0])
+    kernel.diagnostics = timed("diagnostics", originals[1])
     rows = collections.defaultdict(list)
     try:
         for _ in range(repeat):
@@ -115,7 +115,7 @@ def timing(mission_path: Path, repeat: int = 30) -> dict[str, float]:
             prepare(mission)
             rows["prepare (tables rebuilt)"].append(time.perf_counter() - t)
     finally:
-        integrator.integrate, integrator.diagnostics = originals
+        kernel.integrate, kernel.diagnostics = originals
     return {k: 1e3 * statistics.median(v) for k, v in rows.items()}
 
 

@@ -1,7 +1,9 @@
 """Mach-number corrections for drag and normal force: multiply the incompressible values.
 
 Both factors are continuous in Mach, finite and bounded on [0, ∞), equal 1 at M = 0, and
-are compiled with ``numba.njit`` so the flight kernel can call them (plain float code).
+are plain float code: Python calls them as they are, and the flight kernel compiles them in
+(:data:`KERNEL_FUNCTIONS`, registered with numba by :mod:`rocketsim.flight.dynamics`), so
+this module imports no numba.
 
 **Drag** (:func:`drag_compressibility`), multiplying the DATCOM Cd (manual §9):
 
@@ -35,7 +37,6 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 
 _M_SUB = 0.8  # end of the Prandtl–Glauert range
@@ -47,7 +48,6 @@ _DRAG_WAVE_K = (_DRAG_AT_M_SUP - 1.0) * math.sqrt(_M_SUP * _M_SUP - 1.0)
 _CNA_FLOOR_SQ = 0.25
 
 
-@numba.njit(cache=True)
 def _hermite(x: float, x0: float, x1: float, y0: float, y1: float, d0: float, d1: float) -> float:
     """Cubic Hermite interpolation on [x0, x1] with end values y and end slopes d."""
     h = x1 - x0
@@ -62,17 +62,14 @@ def _hermite(x: float, x0: float, x1: float, y0: float, y1: float, d0: float, d1
     )
 
 
-@numba.njit(cache=True)
 def _prandtl_glauert(mach: float) -> float:
     return 1.0 / math.sqrt(1.0 - mach * mach)
 
 
-@numba.njit(cache=True)
 def _prandtl_glauert_slope(mach: float) -> float:
     return mach / (1.0 - mach * mach) ** 1.5
 
 
-@numba.njit(cache=True)
 def drag_compressibility(mach: float) -> float:
     """Factor (≥ 1, ≤ 2) multiplying the incompressible drag coefficient at Mach ``mach``."""
     m = abs(mach)
@@ -86,12 +83,10 @@ def drag_compressibility(mach: float) -> float:
     return _hermite(m, _DRAG_PEAK_MACH, _M_SUP, _DRAG_PEAK, _DRAG_AT_M_SUP, 0.0, slope_sup)
 
 
-@numba.njit(cache=True)
 def _cna_supersonic(m: float) -> float:
     return math.sqrt(1.0 / (m * m - 1.0) + _CNA_FLOOR_SQ)
 
 
-@numba.njit(cache=True)
 def normal_force_compressibility(mach: float) -> float:
     """Factor (> 0.5, bounded) multiplying the incompressible CNa at Mach ``mach``."""
     m = abs(mach)
@@ -102,6 +97,11 @@ def normal_force_compressibility(mach: float) -> float:
     b = _M_SUP * _M_SUP - 1.0
     slope_sup = -_M_SUP / (b * b * _cna_supersonic(_M_SUP))
     return _hermite(m, _M_SUB, _M_SUP, _prandtl_glauert(_M_SUB), _cna_supersonic(_M_SUP), _prandtl_glauert_slope(_M_SUB), slope_sup)
+
+
+#: The functions the flight kernel compiles (callees first).
+KERNEL_FUNCTIONS = (_hermite, _prandtl_glauert, _prandtl_glauert_slope, _cna_supersonic, drag_compressibility,
+                    normal_force_compressibility)
 
 
 def compressibility_factor(mach: float | np.ndarray) -> float | np.ndarray:

@@ -1,5 +1,5 @@
 """``python -m rocketsim.cli``: the same as the ``rocketsim`` command."""
 
-from rocketsim.cli.main import main
+from rocketsim.cli.entry import main
 
 main()

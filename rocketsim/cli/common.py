@@ -373,8 +373,8 @@ def is_terminal() -> bool:
 
 def note_first_compile(quiet: bool) -> None:
     """Say so on stderr when the flight kernel must be compiled (first run after install)."""
-    from rocketsim.flight.integrator import kernel_cached
+    from rocketsim.flight.kernel import kernel_ready
 
-    if not quiet and not kernel_cached():
+    if not quiet and not kernel_ready():
         error_console.print("compiling the flight kernel (first run after install, about 30 s; later runs start at once)…",
                             markup=False)

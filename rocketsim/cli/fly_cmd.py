@@ -14,6 +14,7 @@ from typing import Any
 import typer
 from rich.table import Table
 
+from rocketsim.cli import early_worker
 from rocketsim.cli.result_tables import units_option
 from rocketsim.cli.common import (
     input_notes,
@@ -64,9 +65,9 @@ def fly(
 ) -> None:
     """Simulate one flight and its recovery (CSVs, flight variables, summary.json, trajectory.png,
     flight.png, report.html; flight.kml when the site has a latitude and longitude)."""
-    # Imported before the plot helper is forked, so that it inherits them (numba, the
-    # flight modules it unpickles the result with) and has only matplotlib and jinja2 of
-    # its own to import; the mission loader (pydantic), which it never needs, after.
+    # The entry point has usually forked the plot helper already (early_worker); when this
+    # command forks its own (run in-process), the helper inherits these (the flight modules
+    # it unpickles the result with); the mission loader, which it never needs, comes after.
     from rocketsim.flight.fly import fly as fly_mission
     from rocketsim.flight.fly import prepare
     from rocketsim.output.fly_folder import write_fly_outputs
@@ -76,10 +77,11 @@ def fly(
 
     say = Printer(as_json=as_json, quiet=quiet)
     folder_path = output_dir(mission, out, "fly")
-    # The plot helper is forked first so that its matplotlib import overlaps the flight;
+    # The plot helper is forked first (if the entry point has not) so that its matplotlib
+    # import overlaps the flight;
     # the folder is claimed (locked, checked, probed) after the mission loads and before
     # any flying: a folder that cannot be written or holds other results is exit 2 at once.
-    with guarded(folder_path), PlotWorker() as plots:
+    with guarded(folder_path), (early_worker.take() or PlotWorker()) as plots:
         from rocketsim.mission.loader import load_mission
 
         units = check_units(units)

@@ -133,13 +133,3 @@ def run(argv: list[str] | None = None) -> int:
     except (OSError, ValueError):
         pass
     return status
-
-
-def main() -> None:
-    """Console-script entry point: :func:`run`, then ``os._exit``.
-
-    Leaving with ``os._exit`` once the command's output is flushed skips tearing down the
-    interpreter (numba's LLVM, matplotlib's modules: about 0.3 s that do nothing for a
-    finished command; every file is already closed and renamed into place).
-    """
-    os._exit(run())

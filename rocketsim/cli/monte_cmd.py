@@ -113,7 +113,7 @@ def monte(
     folder_path = output_dir(mission, out, "monte")
     runs_csv = folder_path / "runs.csv"
     # The figure helper is forked first: its matplotlib import overlaps the runs.
-    with guarded(folder_path), PlotWorker(MONTE_FIGURES) as plots:
+    with guarded(folder_path), PlotWorker(preload=(), shared=MONTE_FIGURES) as plots:
         from rocketsim.output.units import check_units
 
         units = check_units(units)

@@ -41,7 +41,10 @@ import math
 
 import numpy as np
 from numba import njit
+from numba.extending import register_jitable
 
+from rocketsim.aero import compressibility
+from rocketsim.aero.buildup import incidence
 from rocketsim.aero.buildup.incidence import axial_drag_factor
 from rocketsim.aero.compressibility import drag_compressibility, normal_force_compressibility
 from rocketsim.aero.interface import DRAG_CONSTANT, DRAG_MACH_RE_TABLE, DRAG_MACH_TABLE, NF_MACH_ROWS
@@ -95,6 +98,12 @@ from rocketsim.flight.layout import (  # noqa: F401  (re-exported for the kernel
 GAS_CONSTANT_AIR = 287.05287  # J/(kg·K), USSA 1976 R*/M0
 GAMMA_AIR = 1.4
 
+
+# The aerodynamic helpers are plain Python in their own modules (which import no numba, so
+# that the flight code around the compiled kernel loads without numba); registering them
+# lets the kernel's functions call them, compiled in.
+for _function in (*compressibility.KERNEL_FUNCTIONS, *incidence.KERNEL_FUNCTIONS):
+    register_jitable(_function)
 
 @njit(cache=True, error_model="numpy")
 def gravity(g0: float, r_earth: float, altitude_asl: float) -> float:

@@ -20,18 +20,19 @@ import numpy as np
 from numba import njit
 
 from rocketsim.flight.dynamics import evaluate3, evaluate6
-from rocketsim.flight.layout import N_DIAG, P_RAIL_DIR, P_RAIL_ORIGIN
-
-STATUS_EVENT = 0
-STATUS_T_END = 1
-STATUS_MAX_STEPS = 2
-STATUS_NON_FINITE = 3
-STATUS_STEP_UNDERFLOW = 4
-
-EVENT_ALTITUDE = 0
-EVENT_VERTICAL_MOMENTUM = 1
-EVENT_RAIL_TRAVEL = 2
-EVENT_TIME = 3
+from rocketsim.flight.layout import (
+    EVENT_ALTITUDE,
+    EVENT_RAIL_TRAVEL,
+    EVENT_VERTICAL_MOMENTUM,
+    N_DIAG,
+    P_RAIL_DIR,
+    P_RAIL_ORIGIN,
+    STATUS_EVENT,
+    STATUS_MAX_STEPS,
+    STATUS_NON_FINITE,
+    STATUS_STEP_UNDERFLOW,
+    STATUS_T_END,
+)
 
 # Dormand–Prince 5(4) coefficients (Hairer et al., Table 5.2).
 C2, C3, C4, C5 = 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0
@@ -62,11 +63,11 @@ def _rhs(kind, t, y, dy, diag, p, timetable, drag_alpha, drag_logre, drag_cd, ma
 
 @njit(cache=True, error_model="numpy")
 def _event_value(kind, value, t, y, p):
-    if kind == 0:
+    if kind == EVENT_ALTITUDE:
         return y[2] - value
-    if kind == 1:
+    if kind == EVENT_VERTICAL_MOMENTUM:
         return y[9] - value if y.shape[0] == 13 else y[5] - value
-    if kind == 2:
+    if kind == EVENT_RAIL_TRAVEL:
         s = 0.0
         for k in range(3):
             s += (y[k] - p[P_RAIL_ORIGIN + k]) * p[P_RAIL_DIR + k]

@@ -6,6 +6,19 @@ indices, and a segment's kind (:data:`RIGID_BODY`, :data:`UNDER_CANOPY`), withou
 importing the kernel.
 """
 
+#: How one integrator call ended (its ``status``).
+STATUS_EVENT = 0           # a terminal event was reached (its row index is returned)
+STATUS_T_END = 1           # the end time was reached
+STATUS_MAX_STEPS = 2       # the step budget ran out
+STATUS_NON_FINITE = 3      # the state or its derivative stopped being finite
+STATUS_STEP_UNDERFLOW = 4  # the step size fell below the representable minimum
+
+#: Event kinds of the integrator's event rows ``(kind, value, direction)``.
+EVENT_ALTITUDE = 0           # altitude above the pad z − value
+EVENT_VERTICAL_MOMENTUM = 1  # vertical momentum P_z − value
+EVENT_RAIL_TRAVEL = 2        # distance travelled up the rail − value
+EVENT_TIME = 3               # flight time t − value
+
 #: ``Segment.kind`` (the integrator's ``kind``): which equations a phase is flown with.
 RIGID_BODY = 6      # 6-DOF rigid body: 13 states (position, attitude quaternion, momentum, angular momentum)
 UNDER_CANOPY = 3    # 3-DOF point mass under canopy: 6 states (position, momentum)

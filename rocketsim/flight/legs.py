@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocketsim.atmosphere.table import AtmosphereTable
-from rocketsim.flight import integrator as ig
+from rocketsim.flight import layout
 from rocketsim.flight.events import Deployment, Event, EventKind
 from rocketsim.flight.layout import P_T_IGNITION, RIGID_BODY
 from rocketsim.flight.inputs import NOMINAL, KernelInputs, Perturbation, burn_end_time, kernel_inputs
@@ -115,15 +115,15 @@ def ascend(
         t_end = max(burn_end_time(config), t0) + 2.0
         if until is not None:
             t_end = min(t_end, until)
-        rail = rigid_body("rail", inputs, t, y, t_end, [(ig.EVENT_RAIL_TRAVEL, rail_length, 1)], stops, tolerance)
+        rail = rigid_body("rail", inputs, t, y, t_end, [(layout.EVENT_RAIL_TRAVEL, rail_length, 1)], stops, tolerance)
         segments.append(rail)
-        if rail.status != ig.STATUS_EVENT:
+        if rail.status != layout.STATUS_EVENT:
             if until is not None and rail.t_end >= until:
                 return segments, events, None, None
             thrust = float(np.max(config.timetable.thrust_n))
             weight = config.liftoff_mass * 9.80665
             cause = (f"never leaves the {rail_length:g} m rail (peak thrust {thrust:.0f} N against "
-                     f"a weight of {weight:.0f} N)") if rail.status == ig.STATUS_T_END else phase_failure(rail, "on the rail")
+                     f"a weight of {weight:.0f} N)") if rail.status == layout.STATUS_T_END else phase_failure(rail, "on the rail")
             return segments, events, cause, None
         events.append(_event(EventKind.RAIL_EXIT, rail))
         t, y = rail.t_end, rail.y_end
@@ -133,28 +133,28 @@ def ascend(
         # A stage set free with its motor still to burn (an upper stage; a booster parted
         # early): fly the burn first, so that the momentary standstill of a separation at
         # apogee is not taken for this stage's apogee.
-        powered = rigid_body("powered", free, t, y, burn_end, [(ig.EVENT_ALTITUDE, 0.0, -1), *stop_events], stops,
+        powered = rigid_body("powered", free, t, y, burn_end, [(layout.EVENT_ALTITUDE, 0.0, -1), *stop_events], stops,
                              tolerance)
         segments.append(powered)
-        if powered.status == ig.STATUS_EVENT:
+        if powered.status == layout.STATUS_EVENT:
             if powered.end == 0:
                 return segments, [_event(EventKind.GROUND, powered)], None, None
             return segments, events, None, powered.end - 1
-        if powered.status != ig.STATUS_T_END:
+        if powered.status != layout.STATUS_T_END:
             return segments, events, phase_failure(powered, "in powered flight"), None
         t, y = powered.t_end, powered.y_end
     if rail_length <= 0 and y[9] < 0.0 and not stack:
         # Already coming down (separated after its apogee, or it peaked under thrust):
         # the apogee is the highest point flown so far; recovery starts from here.
-        start = Segment("ascent", RIGID_BODY, np.array([t]), y[None, :].copy(), ig.STATUS_EVENT, 0, inputs=free)
+        start = Segment("ascent", RIGID_BODY, np.array([t]), y[None, :].copy(), layout.STATUS_EVENT, 0, inputs=free)
         top = _highest(segments + [start])
         return segments + [start], [top], None, None
     t_end = until if until is not None else t + MAX_PHASE_S
     flight = rigid_body("ascent", free, t, y, t_end,
-                        [(ig.EVENT_VERTICAL_MOMENTUM, 0.0, -1), (ig.EVENT_ALTITUDE, 0.0, -1), *stop_events], stops,
+                        [(layout.EVENT_VERTICAL_MOMENTUM, 0.0, -1), (layout.EVENT_ALTITUDE, 0.0, -1), *stop_events], stops,
                         tolerance)
     segments.append(flight)
-    if flight.status == ig.STATUS_T_END and until is not None:
+    if flight.status == layout.STATUS_T_END and until is not None:
         return segments, events, None, None
     cause = phase_failure(flight, "in powered/coasting flight")
     if cause:
@@ -238,7 +238,7 @@ def fly_leg(
     inputs = settings.kernel_inputs(config, rail_length, y0)
     triggers = [] if settings.ballistic_failure else plan_triggers(config, ejection_failed)
     early = [tr for tr in triggers if tr.time_s is not None and not tr.never]
-    stop_rows = tuple((ig.EVENT_TIME, tr.time_s, 1) for tr in early if tr.time_s > t0)
+    stop_rows = tuple((layout.EVENT_TIME, tr.time_s, 1) for tr in early if tr.time_s > t0)
     segments, events, cause, stopped = ascend(config, inputs, t0, y0, rail_length, tolerance=tolerance,
                                               stop_events=stop_rows)
     warnings: list[FlightWarning] = []

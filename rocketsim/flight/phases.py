@@ -14,7 +14,7 @@ import numpy as np
 
 from rocketsim.atmosphere.table import AtmosphereTable
 from rocketsim.flight import layout as d
-from rocketsim.flight import integrator as ig
+from rocketsim.flight import kernel
 from rocketsim.flight.inputs import G0, R_EARTH, KernelInputs
 
 #: Error tolerances (relative, and absolute per state component). Chosen so that apogee
@@ -111,11 +111,11 @@ class Segment:
     def _diagnostics(self) -> tuple[np.ndarray, np.ndarray]:
         i = self.inputs
         if self.kind == d.RIGID_BODY:
-            dys, diags = ig.diagnostics(6, self.t, self.y, i.params, i.timetable, i.drag_alpha, i.drag_logre,
+            dys, diags = kernel.diagnostics(6, self.t, self.y, i.params, i.timetable, i.drag_alpha, i.drag_logre,
                                         i.drag_cd, i.mach_cd, i.mach_cd_on, i.aero_rows, i.aero_logre, i.aero_cd,
                                         i.atmos, _NO_CANOPY)
         else:
-            dys, diags = ig.diagnostics(3, self.t, self.y, i.params, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID,
+            dys, diags = kernel.diagnostics(3, self.t, self.y, i.params, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID,
                                         _NO_MACH, _NO_MACH, _NO_ROWS, _NO_AXIS2, _NO_CUBE, i.atmos, self.canopies)
         dys.setflags(write=False)
         diags.setflags(write=False)
@@ -144,7 +144,7 @@ def rigid_body(
     """
     i = inputs
     t_burnout = float(i.params[d.P_T_IGNITION] + i.timetable[-1, 0])
-    t, y, status, end, _ = ig.integrate(
+    t, y, status, end, _ = kernel.integrate(
         d.RIGID_BODY, float(t0), np.ascontiguousarray(y0, dtype=float), float(t_end), h0, RTOL * tolerance, ATOL_6DOF * tolerance,
         H_MAX_6DOF, _events(events), np.array(stops, dtype=float), i.params, i.timetable, i.drag_alpha, i.drag_logre,
         i.drag_cd, i.mach_cd, i.mach_cd_on, i.aero_rows, i.aero_logre, i.aero_cd, i.atmos, _NO_CANOPY, MAX_STEPS,
@@ -181,7 +181,7 @@ def under_canopy(
     """
     i = inputs
     c = np.ascontiguousarray(np.asarray(canopies, dtype=float).reshape(-1, 3))
-    t, y, status, end, _ = ig.integrate(
+    t, y, status, end, _ = kernel.integrate(
         d.UNDER_CANOPY, float(t0), np.ascontiguousarray(y0, dtype=float), float(t_end), 0.05, RTOL * tolerance, ATOL_3DOF * tolerance,
         H_MAX_3DOF, _events(events), np.zeros(0), i.params, _NO_TABLE, _NO_AXIS, _NO_AXIS, _NO_GRID, _NO_MACH,
         _NO_MACH, _NO_ROWS, _NO_AXIS2, _NO_CUBE, i.atmos, c, MAX_STEPS, -np.inf, 1.0,

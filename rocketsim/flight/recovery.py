@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rocketsim.flight import integrator as ig
+from rocketsim.flight import layout
 from rocketsim.flight.events import Deployment, Event, EventKind
 from rocketsim.flight.inputs import NOMINAL, KernelInputs, Perturbation
 from rocketsim.flight.phases import Segment, descent_inputs, rigid_body, under_canopy
@@ -153,13 +153,13 @@ def config_mass(config: Configuration, t: float) -> float:
 
 def phase_failure(segment: Segment, what: str) -> str | None:
     """Why a phase stopped short (None when it ended on an event), in words."""
-    if segment.status == ig.STATUS_EVENT:
+    if segment.status == layout.STATUS_EVENT:
         return None
-    if segment.status == ig.STATUS_NON_FINITE:
+    if segment.status == layout.STATUS_NON_FINITE:
         return f"{what}: the state became non-finite at t = {segment.t_end:.3f} s"
-    if segment.status == ig.STATUS_MAX_STEPS:
+    if segment.status == layout.STATUS_MAX_STEPS:
         return f"{what}: the integrator took too many steps (stopped at t = {segment.t_end:.3f} s)"
-    if segment.status == ig.STATUS_STEP_UNDERFLOW:
+    if segment.status == layout.STATUS_STEP_UNDERFLOW:
         return f"{what}: the step size collapsed at t = {segment.t_end:.3f} s"
     return f"{what}: no event after {segment.t_end - segment.t[0]:.0f} s"
 
@@ -193,16 +193,16 @@ def descend(config: Configuration, inputs: KernelInputs, site_altitude: float, t
     while True:
         for tr in [tr for tr in pending if tr.time_s is not None and tr.time_s <= state.t]:
             _crossed(state, tr, pending, config, perturbation, out)  # due already (a stage set free late)
-        rows_ev, which = [(ig.EVENT_ALTITUDE, 0.0, -1)], ["ground"]
+        rows_ev, which = [(layout.EVENT_ALTITUDE, 0.0, -1)], ["ground"]
         if not state.apogee_found:
-            rows_ev.append((ig.EVENT_VERTICAL_MOMENTUM, 0.0, -1))
+            rows_ev.append((layout.EVENT_VERTICAL_MOMENTUM, 0.0, -1))
             which.append("apogee")
         for tr in pending:
             if tr.time_s is not None:
-                rows_ev.append((ig.EVENT_TIME, tr.time_s, 1))
+                rows_ev.append((layout.EVENT_TIME, tr.time_s, 1))
                 which.append(tr)
             elif tr.altitude is not None and state.apogee_found:
-                rows_ev.append((ig.EVENT_ALTITUDE, tr.altitude, -1))
+                rows_ev.append((layout.EVENT_ALTITUDE, tr.altitude, -1))
                 which.append(tr)
         if state.y3 is None:
             seg = rigid_body("ascent" if not state.apogee_found else "ballistic", free, state.t, state.y6,

@@ -86,11 +86,11 @@ def _leg_margins(leg) -> tuple[tuple[float, float] | None, float | None]:
 
 def evaluate_levers(seg, t: np.ndarray, y: np.ndarray) -> np.ndarray:
     """The CP lever x_cp − x_cg (m) at states (t, y) with ``seg``'s kernel inputs."""
-    from rocketsim.flight import integrator as ig
+    from rocketsim.flight import kernel
     from rocketsim.flight.phases import _NO_CANOPY
 
     i = seg.inputs
-    _, diag = ig.diagnostics(6, np.ascontiguousarray(t), np.ascontiguousarray(y), i.params, i.timetable, i.drag_alpha,
+    _, diag = kernel.diagnostics(6, np.ascontiguousarray(t), np.ascontiguousarray(y), i.params, i.timetable, i.drag_alpha,
                              i.drag_logre, i.drag_cd, i.mach_cd, i.mach_cd_on, i.aero_rows, i.aero_logre, i.aero_cd,
                              i.atmos, _NO_CANOPY)
     return diag[:, d.D_LEVER]

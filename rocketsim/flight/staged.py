@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocketsim.flight import integrator as ig
+from rocketsim.flight import layout
 from rocketsim.flight.events import Event, EventKind
 from rocketsim.flight.frames import quaternion_to_matrix
 from rocketsim.flight.inputs import Perturbation
@@ -94,7 +94,7 @@ def _fly_stack(prepared, k: int, config: Configuration, settings: LegSettings, t
         t_b = stage_burnout(mission, separations, k, unlit)
         until = t_b + sep.delay if math.isfinite(t_b) else None
     else:
-        stop_rows = ((ig.EVENT_ALTITUDE, float(sep.altitude), 1),)
+        stop_rows = ((layout.EVENT_ALTITUDE, float(sep.altitude), 1),)
     if until is not None and until <= t0:
         until = t0 + 1e-9  # due already (a burnout before this stack flew)
     segments, events, cause, stopped = ascend(config, inputs, t0, y0, rail_length, until=until,

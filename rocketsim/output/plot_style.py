@@ -13,7 +13,6 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-import mpl_toolkits.mplot3d  # noqa: F401  registers the "3d" projection
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
@@ -106,6 +105,7 @@ def leg_colour(name: str, index: int | None = None, n_stages: int | None = None)
 def new_3d_figure(figsize: tuple[float, float] = (7.5, 8.0)):
     """A fresh (Figure, 3-D Axes) pair, axes labelled east / north / up in metres, with an
     Agg canvas attached (so labels can be measured and placed while it is built)."""
+    import mpl_toolkits.mplot3d  # noqa: F401  registers the "3d" projection (imported only for 3-D figures)
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     fig = Figure(figsize=figsize, layout=None)

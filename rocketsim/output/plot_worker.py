@@ -10,8 +10,10 @@ delivery's) take a started worker; without one they draw in their own process. T
 parent later sends the work down a pipe as jobs: each is
 ``(function, args)``, a module-level function that writes one file atomically, pickled
 with its arguments. ``first`` jobs run in the helper; ``also`` jobs run at the same time in
-a second process forked from the helper once matplotlib is imported (two figures at once on
-two cores); ``then`` jobs run after both. If fork is unavailable, or anything fails, the
+a second process (two figures at once on two cores), which the helper forks as soon as it
+has imported the modules both draw with (``shared``), before its own slower ones
+(``preload``: for ``fly`` the 3-D toolkit), and which reads its jobs from a pipe of its own,
+so that it starts drawing the moment the parent sends them; ``then`` jobs run after both. If fork is unavailable, or anything fails, the
 parent runs every job itself, so a problem shows up exactly as it would without the helper.
 The helper never prints: it leaves with ``os._exit``.
 
@@ -24,6 +26,7 @@ from __future__ import annotations
 import importlib
 import os
 import pickle
+import select
 import signal
 import struct
 import threading
@@ -33,9 +36,13 @@ from types import TracebackType
 
 Job = tuple  # (function, args): a picklable module-level function writing one file
 
-#: What the helper imports while the parent works: ``fly``'s figures (the Monte Carlo
-#: names its own, :data:`rocketsim.monte.files.MONTE_FIGURES`).
-FLY_FIGURES = ("rocketsim.output.plots", "rocketsim.output.flight_plot", "rocketsim.output.flight_files")
+#: What ``fly``'s helper imports while the parent works: first the modules both of its
+#: processes draw with (:data:`FLY_SHARED`: flight.png's), then, once the second process
+#: is forked, the helper's own (:data:`FLY_FIGURES`: trajectory.png's 3-D plot and the
+#: flight result it unpickles). The Monte Carlo names its own,
+#: :data:`rocketsim.monte.files.MONTE_FIGURES`.
+FLY_SHARED = ("rocketsim.output.flight_plot",)
+FLY_FIGURES = ("rocketsim.output.plots", "rocketsim.output.flight_files")
 
 _HEADER = struct.Struct("<Q")  # payload length, bytes
 
@@ -56,32 +63,55 @@ def _read_exactly(fd: int, size: int) -> bytes | None:
     return b"".join(chunks)
 
 
-def _child(read_fd: int, preload: Sequence[str]) -> None:
+def _receive(fd: int) -> tuple | None:
+    """The jobs the parent sent down ``fd`` (length, then pickle), or None if it sent none."""
+    header = _read_exactly(fd, _HEADER.size)
+    if header is None:
+        return None
+    return pickle.loads(_read_exactly(fd, _HEADER.unpack(header)[0]) or b"")
+
+
+def _second(read_fd: int, helper: int) -> None:
+    """The second process: run the ``also`` jobs the parent sends, then leave; leave at
+    once if the ``helper`` (pid) is gone first (the parent stopped it: nothing will come,
+    and processes the parent forked later may keep the pipe open)."""
+    status = 1
+    try:
+        while not select.select([read_fd], [], [], 0.25)[0]:
+            if os.getppid() != helper:
+                return
+        jobs = _receive(read_fd)
+        if jobs:
+            _run(jobs)
+        status = 0
+    finally:
+        os._exit(status)
+
+
+def _child(read_fd: int, also_fd: int, shared: Sequence[str], preload: Sequence[str]) -> None:
     code = 1
     try:
-        for module in preload:  # the slow imports, done while the parent works
+        for module in shared:  # what both processes draw with, imported once
             importlib.import_module(module)
-        header = _read_exactly(read_fd, _HEADER.size)
-        if header is None:
-            code = 0
-        else:
-            data = _read_exactly(read_fd, _HEADER.unpack(header)[0])
-            first, also, then = pickle.loads(data)
-            pid = os.fork() if also else None
-            if pid == 0:
-                status = 1
-                try:
-                    _run(also)
-                    status = 0
-                finally:
-                    os._exit(status)
-            try:
+        helper = os.getpid()
+        pid = os.fork()
+        if pid == 0:
+            os.close(read_fd)
+            _second(also_fd, helper)
+        os.close(also_fd)
+        jobs = None
+        try:
+            for module in preload:  # the helper's own slow imports, while the parent works
+                importlib.import_module(module)
+            jobs = _receive(read_fd)
+            if jobs is not None:
+                first, then = jobs
                 _run(first)
-            finally:  # never leave the second process running on: the parent may redo its work
-                ok = pid is None or os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) == 0
-            if ok:
-                _run(then)
-            code = 0 if ok else 1
+        finally:  # never leave the second process running on: the parent may redo its work
+            ok = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) == 0
+        if jobs is not None and ok:
+            _run(then)
+        code = 0 if ok else 1
     except BaseException:  # noqa: BLE001 - any failure: the parent redoes the work and reports it
         code = 1
     finally:
@@ -89,50 +119,67 @@ def _child(read_fd: int, preload: Sequence[str]) -> None:
 
 
 class PlotWorker:
-    """Context manager forking the helper; ``preload``: the modules it imports at once.
+    """Context manager forking the helper. ``shared``: the modules both of its processes
+    import before the second is forked; ``preload``: those the helper imports after.
 
     ``run(first, also, then)`` has the helper run the jobs (or waits for what ``submit``
     sent); ``worker.write(result, path, target)`` is ``fly``'s ``PlotWriter`` for
     ``trajectory.png``.
     """
 
-    def __init__(self, preload: Sequence[str] = FLY_FIGURES) -> None:
+    def __init__(self, preload: Sequence[str] = FLY_FIGURES, shared: Sequence[str] = FLY_SHARED) -> None:
         self._preload = tuple(preload)
+        self._shared = tuple(shared)
         self._pid: int | None = None
-        self._write_fd: int | None = None
+        self._write_fds: tuple[int, int] | None = None  # to the helper, to its second process
         self._submitted: tuple | None = None
         self._sender: threading.Thread | None = None
         self._sent = False  # the payload went down the pipe
+        self._started = False  # forked (or found it cannot fork)
 
     def __enter__(self) -> "PlotWorker":
+        return self.start()
+
+    def start(self) -> "PlotWorker":
+        """Fork the helper (once: a worker started early, before its ``with``, is not
+        forked again when the ``with`` enters it)."""
+        if self._started:
+            return self
+        self._started = True
         if hasattr(os, "fork"):
             read_fd, write_fd = os.pipe()
+            also_read, also_write = os.pipe()
             pid = os.fork()
             if pid == 0:
                 os.close(write_fd)
-                _child(read_fd, self._preload)
+                os.close(also_write)
+                _child(read_fd, also_read, self._shared, self._preload)
             os.close(read_fd)
-            self._pid, self._write_fd = pid, write_fd
+            os.close(also_read)
+            self._pid, self._write_fds = pid, (write_fd, also_write)
         return self
 
     def submit(self, first: Sequence[Job], also: Sequence[Job] = (), then: Sequence[Job] = ()) -> None:
         """Send the jobs to the helper without waiting for them (see :meth:`run`)."""
         self._submitted = (tuple(first), tuple(also), tuple(then))
-        if self._pid is None or self._write_fd is None:
+        if self._pid is None or self._write_fds is None:
             return
         try:
-            payload = pickle.dumps(self._submitted, protocol=pickle.HIGHEST_PROTOCOL)
+            to_second = pickle.dumps(self._submitted[1], protocol=pickle.HIGHEST_PROTOCOL)
+            to_helper = pickle.dumps((self._submitted[0], self._submitted[2]), protocol=pickle.HIGHEST_PROTOCOL)
         except (pickle.PicklingError, TypeError, AttributeError):
             return  # the helper gets nothing and exits; run() then does the work here
-        fd, self._write_fd = self._write_fd, None
+        fds, self._write_fds = self._write_fds, None
         self._sent = True
 
         def send() -> None:
-            try:
-                with os.fdopen(fd, "wb") as pipe:
-                    pipe.write(_HEADER.pack(len(payload)) + payload)
-            except OSError:
-                pass
+            # The second process's jobs first: it is ready sooner, and flight.png is the longer.
+            for fd, payload in zip(fds[::-1], (to_second, to_helper)):
+                try:
+                    with os.fdopen(fd, "wb") as pipe:
+                        pipe.write(_HEADER.pack(len(payload)) + payload)
+                except OSError:
+                    pass
 
         # A big payload fills the pipe until the helper reads it: a thread waits for that.
         self._sender = threading.Thread(target=send, daemon=True)
@@ -172,9 +219,9 @@ class PlotWorker:
         if self._sender is not None:
             self._sender.join()
             self._sender = None
-        if self._write_fd is not None:
-            os.close(self._write_fd)
-            self._write_fd = None
+        for fd in self._write_fds or ():
+            os.close(fd)
+        self._write_fds = None
         if self._pid is None:
             return False
         _, status = os.waitpid(self._pid, 0)

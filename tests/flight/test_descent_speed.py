@@ -17,7 +17,7 @@ import pytest
 
 from flight_kit import AIRFRAME_MASS, MAIN_AREA, MAIN_CD, MOTOR_PROPELLANT, MOTOR_TOTAL, gravity
 from rocketsim.atmosphere.isa import isa, isa_table
-from rocketsim.flight import integrator as ig
+from rocketsim.flight import layout
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import fly
 from rocketsim.flight.phases import descent_inputs, under_canopy
@@ -49,8 +49,8 @@ def test_speed_follows_local_terminal_speed_from_high_up():
     inputs = descent_inputs(isa_table(), 0.0, mass)
     y0 = np.array([0.0, 0.0, 3000.0, 0.0, 0.0, -mass * 30.0])  # opening at 30 m/s downward
     seg = under_canopy("main", inputs, np.array([[0.0, 0.0, cd_s]]), 0.0, y0, 3600.0,
-                       [(ig.EVENT_ALTITUDE, 0.0, -1)])
-    assert seg.status == ig.STATUS_EVENT
+                       [(layout.EVENT_ALTITUDE, 0.0, -1)])
+    assert seg.status == layout.STATUS_EVENT
     settled = seg.t > seg.t[0] + 20.0  # 20 s ≫ the v_t/g ≈ 0.5 s transient
     z = seg.y[settled, 2]
     sink = -seg.y[settled, 5] / mass

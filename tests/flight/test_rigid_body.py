@@ -21,7 +21,7 @@ import pytest
 
 from flight_kit import ENG_TEXT, mission_toml
 from rocketsim.atmosphere.table import AtmosphereTable
-from rocketsim.flight import integrator as ig
+from rocketsim.flight import layout
 from rocketsim.flight.fly import fly
 from rocketsim.flight.frames import axis_angle_quaternion, quaternion_to_matrix
 from rocketsim.flight.inputs import kernel_inputs, vacuum_like
@@ -59,7 +59,7 @@ def spinning_top(tmp_path_factory):
     # Tolerances 10 000× tighter than the flight default: the closed forms below are checked
     # to 1e-8, below the default's global error (see test_default_tolerance_error_shrinks...).
     seg = rigid_body("top", inputs, 0.0, y0, DURATION, [], tolerance=TIGHT)
-    assert seg.status == ig.STATUS_T_END
+    assert seg.status == layout.STATUS_T_END
     return seg, y0
 
 

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from rocketsim.flight import integrator as ig
+from rocketsim.flight import kernel
 from rocketsim.flight.events import EventKind
 from rocketsim.flight.fly import fly, prepare
 from rocketsim.mission.loader import load_mission
@@ -76,14 +76,14 @@ def test_the_reference_flight_is_a_different_integration(monkeypatch) -> None:
     (the comparison above is not a flight against itself)."""
     prepared = prepare(load_mission(REPO / "missions" / "clv2s1_k660.toml"))
     steps = []
-    original = ig.integrate
+    original = kernel.integrate
 
     def counted(*args):
         out = original(*args)
         steps[-1] += int(out[4])
         return out
 
-    monkeypatch.setattr(ig, "integrate", counted)
+    monkeypatch.setattr(kernel, "integrate", counted)
     for tolerance in (1.0, TIGHT):
         steps.append(0)
         fly(prepared, safety_checks=False, tolerance=tolerance)

@@ -18,7 +18,7 @@ import pytest
 
 from flight_kit import CURVE_T, G0, R_EARTH, total_mass
 from rocketsim.atmosphere.isa import isa_table
-from rocketsim.flight import integrator as ig
+from rocketsim.flight import layout
 from rocketsim.flight.frames import launch_quaternion, quaternion_to_matrix, rail_direction
 from rocketsim.flight.inputs import kernel_inputs, vacuum_like
 from rocketsim.flight.legs import initial_state
@@ -43,9 +43,9 @@ def vacuum_arc(make_mission):
     inputs = vacuum_like(kernel_inputs(config, isa_table(), 0.0, 0.0, rail_direction(DECLINATION, BEARING)))
     y0 = initial_state(launch_quaternion(DECLINATION, BEARING))
     y0[2] = 10.0  # start 10 m up: with no rail or pad, the rocket sags until T > m g
-    seg = rigid_body("vacuum", inputs, 0.0, y0, 200.0, [(ig.EVENT_VERTICAL_MOMENTUM, 0.0, -1)],
+    seg = rigid_body("vacuum", inputs, 0.0, y0, 200.0, [(layout.EVENT_VERTICAL_MOMENTUM, 0.0, -1)],
                      stops=(CURVE_T[-1],))
-    assert seg.status == ig.STATUS_EVENT
+    assert seg.status == layout.STATUS_EVENT
     return seg
 
 

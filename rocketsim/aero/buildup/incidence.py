@@ -1,4 +1,4 @@
-"""Axial drag at incidence: the factor on the zero-α drag coefficient (numba, plain floats).
+"""Axial drag at incidence: the factor on the zero-α drag coefficient (plain floats).
 
 Contract for the flight kernel (:func:`axial_drag_factor`):
 
@@ -22,13 +22,10 @@ from __future__ import annotations
 
 import math
 
-import numba
-
 ALPHA_PEAK = 17.0 * math.pi / 180.0
 FACTOR_PEAK = 1.3
 
 
-@numba.njit(cache=True)
 def axial_drag_factor(alpha: float, mach: float) -> float:
     """C_A(α)/C_D0 (see the module docstring); ``mach`` is accepted and not used."""
     a = abs(alpha) % (2.0 * math.pi)
@@ -41,3 +38,8 @@ def axial_drag_factor(alpha: float, mach: float) -> float:
         return 1.0 + (FACTOR_PEAK - 1.0) * s * s * (3.0 - 2.0 * s)
     s = (a - ALPHA_PEAK) / (0.5 * math.pi - ALPHA_PEAK)
     return FACTOR_PEAK * (1.0 - s * s * (3.0 - 2.0 * s))
+
+
+#: The functions the flight kernel compiles (registered with numba by
+#: :mod:`rocketsim.flight.dynamics`; Python calls them as they are).
+KERNEL_FUNCTIONS = (axial_drag_factor,)
