@@ -13,9 +13,11 @@ Prints:
 and the ratio of that wall time to the import floor (`python -c "import numba,
 matplotlib.pyplot"` in the same interpreter), the two timed in alternation so that a
 loaded machine slows both alike (target: <= 1.25). Beside it, the ratio to a second floor
-that any process using a cached numba function pays: the same imports plus one call of a
+that any process flying a numba-JIT kernel pays: the same imports plus one call of a
 one-line ``@njit(cache=True)`` function loaded from numba's cache (loading it initialises
 numba's CPU target: its typing registries and the BLAS probe, which imports scipy.linalg).
+The process flies the ahead-of-time compiled kernel (docs/performance.md), which pays
+neither; the kernel line says which kernel flew.
 
 ``--profile`` prints where one flight's time goes instead (benchmarks/profile_fly.py):
 deterministic counts (steps, derivative evaluations, table searches, event root
@@ -113,8 +115,11 @@ def main() -> None:
     if args.profile:
         profile(args.mission)
         return
+    from rocketsim.flight.kernel import loaded_kernel
+
     kernel, whole, geometry = time_library(args.repeat)
-    print(f"per flight, prepared mission (kernel compiled): {kernel * 1e3:.2f} ms  (target <= 1.5 ms)")
+    which = "compiled ahead of time" if loaded_kernel().kind == "aot" else f"numba JIT {loaded_kernel().reason}".strip()
+    print(f"per flight, prepared mission (kernel {which}): {kernel * 1e3:.2f} ms  (target <= 1.5 ms)")
     print(f"per flight, tables and atmosphere rebuilt:      {whole * 1e3:.2f} ms; "
           f"rebuilding / one flight: {(whole - kernel) / kernel:.2f}")
     print(f"per flight, geometry's tables rebuilt:          {geometry * 1e3:.2f} ms; "
@@ -123,7 +128,8 @@ def main() -> None:
     print(f"whole warm `rocketsim fly` process:              {wall:.2f} s   (target <= 1.5 s)")
     print(f"import floor (python -c 'import numba, matplotlib.pyplot'): {floor:.2f} s; "
           f"fly / floor = {wall / floor:.2f}  (target <= 1.25)")
-    print(f"floor with one cached numba function loaded: {kernel_floor:.2f} s; fly / that floor = {wall / kernel_floor:.2f}")
+    print(f"floor with one cached numba function loaded (a JIT kernel's floor): {kernel_floor:.2f} s; "
+          f"fly / that floor = {wall / kernel_floor:.2f}")
 
 
 if __name__ == "__main__":

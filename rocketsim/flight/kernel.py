@@ -120,7 +120,7 @@ def loaded_kernel() -> Kernel:
     path = compiled_path()
     if path is None:
         if not kb.compiler_available():
-            return _jit("no C compiler found to build the compiled kernel")
+            return _jit("no C compiler (or no setuptools) to build the compiled kernel")
         try:
             path = _build()
         except Exception as exc:  # any build failure leaves the JIT, which flies the same

@@ -20,6 +20,7 @@ does not.
 from __future__ import annotations
 
 import hashlib
+import importlib.util
 import os
 import shutil
 import sys
@@ -81,8 +82,10 @@ def cache_folders() -> tuple[Path, ...]:
 
 
 def compiler_available() -> bool:
-    """True when a C compiler is on the PATH (pycc compiles a small C wrapper with it)."""
-    return any(shutil.which(name) for name in (os.environ.get("CC", ""), "cc", "gcc", "clang") if name)
+    """True when the build can run: a C compiler on the PATH (pycc compiles a small C
+    wrapper with it) and setuptools (which drives that compiler)."""
+    compiler = any(shutil.which(name) for name in (os.environ.get("CC", ""), "cc", "gcc", "clang") if name)
+    return compiler and importlib.util.find_spec("setuptools") is not None
 
 
 def _signatures():

@@ -31,7 +31,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rocketsim.flight import layout as d
-from rocketsim.flight.inputs import burn_end_time
 from rocketsim.values.stage_roles import is_lone_stage
 
 if TYPE_CHECKING:
@@ -149,6 +148,9 @@ def _burnout(leg, t: np.ndarray, z: np.ndarray) -> Mark | None:
     motor = _first_motor(leg.config)
     if motor is None or not len(t):
         return None
+    # Imported here: the plot helper unpickles these curves without the flight's modules.
+    from rocketsim.flight.inputs import burn_end_time
+
     t_b = burn_end_time(leg.config)
     if not (t[0] <= t_b <= t[-1]):
         return None

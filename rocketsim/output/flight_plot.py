@@ -40,9 +40,9 @@ from pathlib import Path
 
 import numpy as np
 
-from rocketsim.flight.inputs import G0
 from rocketsim.output import plot_style as ps
 from rocketsim.output.flight_curves import FlightCurves, Mark, PhaseCurve, StageCurves, flight_curves
+from rocketsim.output.units import STANDARD_GRAVITY
 
 FIGSIZE = (11.0, 9.0)
 FLIGHT_PNG_DPI = 130
@@ -245,7 +245,7 @@ def _opening_labels(ax, curves: FlightCurves, window, avoid: list[np.ndarray]) -
                     color=colour, markeredgecolor="black", markeredgewidth=0.6, zorder=5)
             head = f"{stage.name}: " if curves.staged and not stage.stack else ""
             labels.append((m.time_s, speed, f"{head}{ps.event_word(m.kind)} at {speed:.0f} m/s\n"
-                                            f"opening shock {peak:,.0f} m/s² ({peak / G0:.1f} g)", colour))
+                                            f"opening shock {peak:,.0f} m/s² ({peak / STANDARD_GRAVITY:.1f} g)", colour))
     labels.sort(key=lambda label: label[0])
     ps.place_labels(ax, labels, avoid=avoid)
 

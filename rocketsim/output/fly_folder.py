@@ -23,7 +23,7 @@ from rocketsim.flight import summary as summaries  # flight_summary looked up wh
 from rocketsim.output.flight_files import write_flight_outputs
 from rocketsim.output.plot_worker import PlotWorker
 from rocketsim.output.report import render_report, write_report
-from rocketsim.output.run_files import run_files, run_jobs
+from rocketsim.output.run_files import flight_png_jobs, run_files, run_jobs
 from rocketsim.output.units import SI
 
 #: Called with the flight's summary dict (summary.json's content) before any file is written.
@@ -46,15 +46,18 @@ def write_fly_outputs(result, mission, folder: str | os.PathLike[str], *, units:
     """
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
+    figures = flight_png_jobs(result, mission, out)
+    if plots is not None:
+        # trajectory.png and flight.png go to the helper first (they need only the flight)
+        # and are drawn while this process sums up the flight, writes the CSV files and
+        # renders report.html, which then embeds them.
+        plots.submit_trajectory(result, out / "trajectory.png", None, also=figures)
     summary = summaries.flight_summary(result)
     if on_summary is not None:
         on_summary(summary)
-    extra = run_files("fly", result, summary, mission, out, units=units)
+    extra = run_files("fly", result, summary, mission, out, units=units, figures=figures)
     page: str | None = None
     if plots is not None:
-        # trajectory.png and flight.png go to the helper now and are drawn while this
-        # process writes the CSV files and renders report.html, which then embeds them.
-        plots.submit_trajectory(result, out / "trajectory.png", None, also=extra.figures)
         page = render_report(extra.context, placeholders=True)
         written = write_flight_outputs(result, out, plot_writer=plots.write)
     else:

@@ -1,10 +1,10 @@
 """Draw a command's figures in a forked helper process that imports matplotlib meanwhile.
 
 A warm ``rocketsim fly`` spends about 0.5 s importing matplotlib (and its 3-D toolkit) and
-about 0.4 s waking the compiled kernel; a 500-run ``monte`` spends as long again drawing
-its four figures. Forking a helper before the work starts lets the import overlap the
-flying on the machine's other core (the targets: a warm ``fly`` process in ≤ 1.5 s, a
-500-run ``monte`` in ≤ 3 s; ``benchmarks/bench_fly.py`` measures the first). The folder
+0.3–0.4 s drawing its two figures; a 500-run ``monte`` spends as long again drawing its
+four. Forking a helper before the work starts lets the import overlap the flying on the
+machine's other core (``benchmarks/bench_fly.py`` measures the whole ``fly`` process;
+``rocketsim fly`` forks its helper in the entry point, :mod:`rocketsim.cli.early_worker`). The folder
 writers (:func:`rocketsim.output.fly_folder.write_fly_outputs`, the Monte Carlo's and the
 delivery's) take a started worker; without one they draw in their own process. The
 parent later sends the work down a pipe as jobs: each is
@@ -88,11 +88,22 @@ def _second(read_fd: int, helper: int) -> None:
         os._exit(status)
 
 
+def _warm_up() -> None:
+    """Load the font and the renderer once, before the second process is forked, so both
+    start their first figure warm (plot_style.warm_up); skipped if the shared modules did
+    not bring matplotlib in."""
+    import sys
+
+    if "rocketsim.output.plot_style" in sys.modules:
+        sys.modules["rocketsim.output.plot_style"].warm_up()
+
+
 def _child(read_fd: int, also_fd: int, shared: Sequence[str], preload: Sequence[str]) -> None:
     code = 1
     try:
         for module in shared:  # what both processes draw with, imported once
             importlib.import_module(module)
+        _warm_up()
         helper = os.getpid()
         pid = os.fork()
         if pid == 0:

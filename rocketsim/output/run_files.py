@@ -45,6 +45,13 @@ class RunFiles:
     report_path: Path | None = None
 
 
+def flight_png_jobs(result, mission, folder: str | os.PathLike[str]) -> tuple[tuple[Any, tuple], ...]:
+    """The job that draws ``flight.png`` of ``result`` (a FlightResult of ``mission``) into
+    ``folder``: needs only the flight, so a caller can hand it over before the summary."""
+    curves = flight_curves(result, mission.safety.min_static_margin)
+    return ((_write_flight_png, (curves, Path(folder) / FLIGHT_PNG)),)
+
+
 def run_files(
     command: str,
     result,
@@ -55,14 +62,15 @@ def run_files(
     other_figures: Sequence[str] = ("trajectory.png",),
     units: str = SI,
     extra_warnings: Iterable[str] = (),
+    figures: tuple[tuple[Any, tuple], ...] | None = None,
 ) -> RunFiles:
     """The jobs for ``command``'s run into ``folder``: ``result`` is the FlightResult
     drawn in ``flight.png`` (for monte, the nominal flight), ``summary`` the command's
     summary dict. The report embeds ``flight.png`` and then ``other_figures`` (file names in
-    ``folder``, written by the command itself; one that is missing is left out)."""
+    ``folder``, written by the command itself; one that is missing is left out).
+    ``figures``: the :func:`flight_png_jobs` already made (None: made here)."""
     out = Path(folder)
-    curves = flight_curves(result, mission.safety.min_static_margin)
-    figures = ((_write_flight_png, (curves, out / FLIGHT_PNG)),)
+    figures = flight_png_jobs(result, mission, out) if figures is None else figures
     names = [FLIGHT_PNG, *other_figures]
     context = report_context(command, summary, mission, configuration_reports(result), [out / n for n in names],
                              units=units, extra_warnings=extra_warnings,
