@@ -18,7 +18,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from rocketsim.aero.buildup.body_calc import nozzles_from_mounts
+from rocketsim.aero.buildup.body_calc import Nozzle, nozzles_from_mounts
 from rocketsim.aero.models import configured_model
 from rocketsim.aero.overrides import OverriddenAero
 from rocketsim.values.mission import AeroOverrides, MassOverrides, Recovery
@@ -120,6 +120,18 @@ class Configuration:
         return self.aero_model.xcp(mach)
 
 
+def _base_nozzles(mounts: tuple[MotorMount, ...], aero_count: int) -> tuple[Nozzle, ...]:
+    """The nozzles of the burning ``mounts`` as the body's base sees them. The build-up
+    counts only those whose axis lies within the base (a pod's motor fills the pod's base,
+    not the core's). A set of ``aero_count`` side boosters flying on alone is built as one
+    booster on its own axis (its coefficients × ``aero_count``), while its mounts keep
+    their places beside the rocket's axis: each booster's base holds its share of them."""
+    nozzles = nozzles_from_mounts(mounts)
+    if aero_count == 1:
+        return nozzles
+    return tuple(replace(n, count=max(1, round(n.count / aero_count)), radial_m=0.0) for n in nozzles)
+
+
 def build_configuration(
     name: str,
     parts: tuple[Part, ...],
@@ -153,8 +165,8 @@ def build_configuration(
     # stage's copies are equal mounts)
     mounts = {(id(m.mount.motor), m.mount.position, m.mount.radial_position): m.mount
               for m in lit if np.isfinite(m.ignition_s)}
-    model = configured_model(aero, tuple(parts), finish, nozzles_from_mounts(list(mounts.values())), side_boosters,
-                             aero_count)
+    model = configured_model(aero, tuple(parts), finish, _base_nozzles(tuple(mounts.values()), aero_count),
+                             side_boosters, aero_count)
     return Configuration(
         name=name,
         parts=tuple(parts),

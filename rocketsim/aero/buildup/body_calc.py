@@ -29,7 +29,9 @@ there, 0.85 q_stag/q on its area.
 
 **Base**: the aft end's area × C_base(M) (Fleeman 2001 p. 23). While a motor burns its
 jet fills the base over the nozzle *exit* area A_e, which is subtracted: Fleeman's powered
-base drag is (1 − A_e/S_ref)·C_base (Fleeman 2001 p. 23). OpenRocket subtracts the whole
+base drag is (1 − A_e/S_ref)·C_base (Fleeman 2001 p. 23). Only a nozzle whose axis lies
+within the base's radius fills it: a motor in a pod or side booster (its axis outside the
+body) exhausts into that body's own base, not this one's. OpenRocket subtracts the whole
 motor case instead (OpenRocket technical documentation §3.4.5, "subtracting the area of the
 thrusting motors"), for want of nozzle data; but the ring of the motor's aft closure
 around the exit, and any airframe around the case, is a base face like the rest. A .eng or
@@ -65,13 +67,16 @@ _TOL = 1e-9
 @dataclass(frozen=True)
 class Nozzle:
     """A burning motor's exhaust at the base: motor case ``diameter_m``, ``aft_position_m``
-    (m from the configuration's nose tip, the motor's aft end), ``count`` (a cluster) and
-    the nozzle ``exit_diameter_m`` (None: ``NOZZLE_EXIT_RATIO`` × the case diameter)."""
+    (m from the configuration's nose tip, the motor's aft end), ``count`` (a cluster), the
+    nozzle ``exit_diameter_m`` (None: ``NOZZLE_EXIT_RATIO`` × the case diameter) and
+    ``radial_m``, the distance of the motor's axis from the body's (a cluster's radius, or
+    a pod's motor beside the body)."""
 
     diameter_m: float
     aft_position_m: float = 0.0
     count: int = 1
     exit_diameter_m: float | None = None
+    radial_m: float = 0.0
 
     @property
     def exit_m(self) -> float:
@@ -86,9 +91,11 @@ class Nozzle:
 
 def nozzles_from_mounts(mounts: object) -> tuple[Nozzle, ...]:
     """The :class:`Nozzle` of each motor mount (``rocketsim.values.motor.MotorMount``:
-    the motor's case diameter, its aft end at position + length, and the cluster count)."""
+    the motor's case diameter, its aft end at position + length, the cluster count and
+    its radial position)."""
     return tuple(
-        Nozzle(float(m.motor.diameter_m), float(m.position) + float(m.motor.length_m), int(getattr(m, "count", 1)))
+        Nozzle(float(m.motor.diameter_m), float(m.position) + float(m.motor.length_m), int(m.count),
+               radial_m=float(m.radial_position))
         for m in mounts
     )
 
@@ -175,9 +182,10 @@ def front_aero(first: Section, grid: Grid, ref: Reference) -> ComponentAero | No
 
 
 def base_aero(last: Section, nozzles: tuple[Nozzle, ...], grid: Grid, ref: Reference) -> ComponentAero:
-    """The aft base (power-off and power-on, see the module docstring)."""
+    """The aft base (power-off and power-on, see the module docstring): the nozzles whose
+    axis lies within the base's radius fill it."""
     area = math.pi * last.r_aft**2
-    filled = min(sum(n.area for n in nozzles), area)
+    filled = min(sum(n.area for n in nozzles if n.radial_m <= last.r_aft), area)
     cd = base_cd(grid.mach)
     zero = grid.zeros()
     return ComponentAero(
