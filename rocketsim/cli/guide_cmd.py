@@ -20,6 +20,7 @@ from rocketsim.cli.common import (
     output_dir, quiet_option, strict_option,
 )
 from rocketsim.errors import InputError
+from rocketsim.formats.motor_delays import parse_delays
 
 #: Largest --jobs accepted (as monte).
 MAX_JOBS = 1024
@@ -91,6 +92,8 @@ def _cells(rank: int, r) -> dict[str, str]:
     if r.status != "ok":
         return {**cells, "safety": f"{r.status}: {r.reason}"}
     sold = _f(r.delay_s, 0) if r.delay_s is not None else "–"
+    if r.delay_s is not None and parse_delays(r.delays, r.manufacturer).adjustable:
+        sold += " adj."  # a setting inside the file's range, not a delay on a list
     return {**cells, "apogee m": _f(r.apogee_m), "v max m/s": _f(r.max_speed_mps), "Mach": _f(r.max_mach, 2),
             "rail m/s": _f(r.rail_exit_speed_mps, 1), "T/W": _f(r.thrust_to_weight, 1),
             "margin cal": _f(r.rail_exit_margin_cal, 2), "delay s": f"{_f(r.optimum_delay_s, 1)} → {sold}",

@@ -28,12 +28,13 @@ NOTE_CODES = frozenset({"motor_overhang", "ejection_delay"})
 
 
 def nearest_delay(motor: Motor, optimum_s: float | None) -> float | None:
-    """The delay (s) the motor is sold with that is nearest ``optimum_s``; None when the file
-    lists none or the optimum is unknown."""
-    listed = parse_delays(motor.delays).seconds
-    if not listed or optimum_s is None or not math.isfinite(optimum_s):
+    """The delay (s) the motor is sold with that is nearest ``optimum_s`` (a tie: the
+    shorter); for an adjustable range (a Cesaroni ``"7-17"``) the whole second nearest it
+    inside the range (:meth:`rocketsim.formats.motor_delays.Delays.nearest`). None when the
+    file lists none or the optimum is unknown."""
+    if optimum_s is None or not math.isfinite(optimum_s):
         return None
-    return min(listed, key=lambda d: (abs(d - optimum_s), d))
+    return parse_delays(motor.delays, motor.manufacturer).nearest(optimum_s)
 
 
 def _first(legs, kind: EventKind):

@@ -236,20 +236,21 @@ def design_warnings(stages: list[Stage] | tuple[Stage, ...], prefix: list[str] |
 
 
 def _delay_warnings(mount: MotorMount, key: str) -> list[FlightWarning]:
-    """An ejection delay the motor's file does not list (``ejection_delay``): some motors'
-    delays are set in the field (Cesaroni, AeroTech RMS), so it is a warning, not an error."""
-    from rocketsim.motors.library import available_delays, is_plugged
+    """An ejection delay the motor's file does not list, or outside the adjustable range it
+    gives (``ejection_delay``): some motors' delays are cut in the field (AeroTech RMS), so
+    it is a note, not an error."""
+    from rocketsim.motors.library import delays_of
 
     delay = mount.ejection_delay
     if delay is None:
         return []
-    listed = available_delays(mount.motor)
+    delays = delays_of(mount.motor)
     if delay == float("inf"):
-        if listed and not is_plugged(mount.motor):
+        if delays.seconds and not delays.plugged:
             return [FlightWarning("ejection_delay", f"{key}.delay: plugged, but the {mount.label}'s file lists no plugged variant")]
         return []
-    if listed and all(abs(delay - d) > 1e-9 for d in listed):
-        shown = ", ".join(f"{d:g}" for d in listed)
-        return [FlightWarning("ejection_delay", f"{key}.delay: {delay:g} s is not among the delays the {mount.label} "
-                                                f"comes with ({shown} s)")]
+    if delays.seconds and not delays.allows(delay):
+        where = "outside the range the" if delays.adjustable else "not among the delays the"
+        return [FlightWarning("ejection_delay", f"{key}.delay: {delay:g} s is {where} {mount.label} "
+                                                f"comes with ({delays.shown()})")]
     return []

@@ -18,6 +18,7 @@ import numpy as np
 from pydantic import BaseModel
 
 from rocketsim.errors import InputError, Problem
+from rocketsim.formats.motor_delays import is_adjustable_name, parse_delays, split_name_delay
 from rocketsim.mission import schema as s
 from rocketsim.values.mission import DEFAULT_FINISH_M, AeroOverrides, MassOverrides, PodSet, Recovery, Separation, Stage
 from rocketsim.body import geometry
@@ -132,14 +133,16 @@ def _ejection_delay(m: s.MotorSchema, key: str, source: str, problems: list[Prob
     """The motor's ejection delay (s after burnout; ``PLUGGED``; None: none given): the
     ``delay`` key, else the delay printed at the end of the motor's name as on the packet
     (``"Estes C6-5"`` → 5 s, ``"...-P"`` → plugged); both given and different is refused,
-    so that neither silently wins."""
-    from rocketsim.formats.motor_delays import split_name_delay
-
+    so that neither silently wins. An adjustable delay (``"Cesaroni K660-17A"``: 17 s as
+    sold, cut shorter with the maker's tool) takes a shorter ``delay`` as its setting
+    (whether the file's range holds it is the ``ejection_delay`` note's business)."""
     given = None if m.delay is None else PLUGGED if m.delay == "plugged" else float(m.delay)
     printed = split_name_delay(m.name)[1] if m.name else None
     if printed is None:
         return given
     named = PLUGGED if printed == "P" else float(printed)
+    if given is not None and given < named and is_adjustable_name(m.name):
+        return given
     if given is not None and given != named:
         shown = "plugged" if named == PLUGGED else f"{named:g} s"
         problems.append(Problem(source, f"{key}.delay", f"{m.delay!r} contradicts the {shown} delay printed in the motor "
@@ -277,8 +280,9 @@ def _recovery_problems(stages: list[Stage], prefix: list[str], source: str) -> l
             if not stage.motors:
                 problems.append(Problem(source, f"{where}.parts[{i}].deploy", "deploy event 'ejection' needs a motor in this stage (its ejection charge opens the device)"))
             elif not delays:
-                listed = stage.motors[0].motor.delays.strip()
-                hint = f" (the motor's file lists {listed})" if listed else ""
+                first = stage.motors[0].motor
+                listed = parse_delays(first.delays, first.manufacturer)
+                hint = f" (the motor's file gives {listed.shown()})" if listed.known else ""
                 key = "motor" if len(stage.motors) == 1 else "motors[0]"
                 problems.append(Problem(source, f"{where}.{key}.delay", f"deploy event 'ejection' needs the motor's ejection delay in s{hint}"))
             elif all(d == PLUGGED for d in delays):

@@ -38,7 +38,7 @@ import os
 from collections.abc import Iterable
 
 from rocketsim.errors import InputError, Problem
-from rocketsim.formats.motor_delays import parse_delays, split_name_delay
+from rocketsim.formats.motor_delays import Delays, parse_delays, split_name_delay
 from rocketsim.formats.motor_index import MotorEntry
 from rocketsim.formats.motor_makers import is_known_maker, maker_key, maker_name
 from rocketsim.formats.motor_names import MotorCode, codes_compatible, common_names, normalise
@@ -60,8 +60,8 @@ from rocketsim.motors.folders import (
 
 __all__ = [
     "MOTOR_PATH_ENV", "READERS", "Catalogue", "FolderScan", "Skipped", "available_delays", "catalogue", "suggest",
-    "codes_compatible", "find_entry", "find_motor", "is_plugged", "list_motors", "load_entry", "load_motor_file",
-    "manufacturer_key", "motor_search_dirs", "name_delay", "repo_motor_dir", "scan_folder",
+    "codes_compatible", "delays_of", "find_entry", "find_motor", "is_plugged", "list_motors", "load_entry",
+    "load_motor_file", "manufacturer_key", "motor_search_dirs", "name_delay", "repo_motor_dir", "scan_folder",
 ]
 
 manufacturer_key = maker_key  # the name this module exported before the maker registry
@@ -69,15 +69,22 @@ manufacturer_key = maker_key  # the name this module exported before the maker r
 
 # --- delays ------------------------------------------------------------------------------------
 
+def delays_of(motor: Motor) -> Delays:
+    """What the motor's file says of its delays, read with its maker (a Cesaroni ``"7-17"``
+    is an adjustable range, :mod:`rocketsim.formats.motor_delays`)."""
+    return parse_delays(motor.delays, motor.manufacturer)
+
+
 def available_delays(motor: Motor) -> tuple[float, ...]:
     """The ejection delays (s after burnout) the motor's file lists, ascending; ``()`` when
-    it lists none (see :mod:`rocketsim.formats.motor_delays`; ``0`` = ejection at burnout)."""
-    return parse_delays(motor.delays).seconds
+    it lists none (see :mod:`rocketsim.formats.motor_delays`; ``0`` = ejection at burnout;
+    an adjustable range's two ends, :func:`delays_of` says which)."""
+    return delays_of(motor).seconds
 
 
 def is_plugged(motor: Motor) -> bool:
     """True when the motor's file lists a plugged variant (no ejection charge: ``P``)."""
-    return parse_delays(motor.delays).plugged
+    return delays_of(motor).plugged
 
 
 def name_delay(name: str) -> float | str | None:

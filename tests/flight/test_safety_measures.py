@@ -169,11 +169,14 @@ def test_motor_overhang_and_ejection_delay_are_notes() -> None:
     (w,) = [w for w in result.warnings if w.code == "motor_overhang"]
     assert "8 mm" in w.message
     strict_exit(flight_summary(result)["warnings"])  # no exit 5
-    # 14 s on a K660 sold with 7 and 17 s (drillable): a note.
-    k660 = fly(_mission(CLV2.replace("position = 1.548 }", "position = 1.548, delay = 14.0 }")))
+    # 19 s on a K660, whose file gives its adjustable delay's range 7-17 s: a note; 14 s is
+    # a setting inside the range, no note.
+    k660 = fly(_mission(CLV2.replace("position = 1.548 }", "position = 1.548, delay = 19.0 }")))
     (note,) = [w for w in k660.warnings if w.code == "ejection_delay"]
-    assert "14 s" in note.message and "7, 17 s" in note.message
+    assert "19 s is outside the range" in note.message and "adjustable 7–17 s" in note.message
     strict_exit(flight_summary(k660)["warnings"])
+    inside = _mission(CLV2.replace("position = 1.548 }", "position = 1.548, delay = 14.0 }"))
+    assert [w for w in inside.notes if w.code == "ejection_delay"] == []
 
 
 #: OpenRocket's stored ``optimumdelay`` (s) of its C6 simulations 3 and 5 of each example

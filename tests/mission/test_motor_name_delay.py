@@ -1,6 +1,8 @@
 """The ejection delay printed in a motor's name ("Estes C6-5", as on the packet) is the
 motor's delay when no ``delay`` key is given; a ``delay`` key that contradicts it is
-refused (exit 2, one line naming the key) rather than one silently winning."""
+refused (exit 2, one line naming the key) rather than one silently winning. An adjustable
+delay ("K660-17A": 17 s as sold, cut shorter with Cesaroni's delay tool) takes a shorter
+``delay`` as its setting, never a longer one."""
 
 from __future__ import annotations
 
@@ -38,9 +40,19 @@ def test_a_plugged_name_is_plugged() -> None:
 def test_the_same_delay_twice_is_fine_and_a_contradiction_is_refused() -> None:
     assert _delay(_with_motor('name = "Cesaroni K660-17A", delay = 17')) == 17.0
     with pytest.raises(InputError) as info:
-        _with_motor('name = "Cesaroni K660-17A", delay = 7')
+        _with_motor('name = "Cesaroni K660-17", delay = 7')  # no "A": a fixed 17 s
     (problem,) = info.value.problems
     assert problem.where.endswith("motor.delay") and "17 s delay printed in the motor name" in problem.message
+
+
+def test_an_adjustable_delay_is_cut_shorter_never_longer() -> None:
+    assert _delay(_with_motor('name = "Cesaroni K660-17A", delay = 11')) == 11.0
+    assert _delay(_with_motor('name = "2437K660-17A", delay = 7')) == 7.0
+    for longer in ("delay = 19", 'delay = "plugged"'):
+        with pytest.raises(InputError) as info:
+            _with_motor(f'name = "Cesaroni K660-17A", {longer}')
+        (problem,) = info.value.problems
+        assert problem.where.endswith("motor.delay") and "17 s delay printed in the motor name" in problem.message
 
 
 def test_a_name_without_a_delay_keeps_none() -> None:
