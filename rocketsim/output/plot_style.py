@@ -18,6 +18,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from rocketsim.output.label_geometry import densify, path_crossings, path_segments, segments_cross
 from rocketsim.values.stage_roles import ToolboxRole, toolbox_role
 
 #: Colour of each phase of a single-stage flight (segment names of ``rocketsim.flight``).
@@ -249,6 +250,12 @@ LABEL_OFFSETS: tuple[tuple[float, float], ...] = tuple(
 )
 #: Half the side (px at 100 dpi) of the square kept free around each label's anchor (its marker).
 MARKER_HALF_PX = 6.0
+#: What a leader crossing one of :func:`place_labels`' ``uncrossed`` paths costs, per
+#: crossing: less than a label overlapping another or leaving the axes, more than any
+#: leader's length or a leader through another label.
+PATH_CROSSING_PENALTY = 2e4
+#: ... and each point of such a path (one every 4 px) that a label box hides.
+HIDDEN_PATH_PENALTY = 4e3
 
 
 def _inside(points: np.ndarray, boxes: np.ndarray) -> np.ndarray:
@@ -263,28 +270,6 @@ _LEADER_STEPS = np.linspace(0.0, 1.0, 24)[:, None]
 def _leader(start: np.ndarray, end: np.ndarray) -> np.ndarray:
     """24 points (px) along the straight leader line from ``start`` to ``end``."""
     return start[None, :] * (1.0 - _LEADER_STEPS) + end[None, :] * _LEADER_STEPS
-
-
-def _segments_cross(a0: np.ndarray, a1: np.ndarray, b0: np.ndarray, b1: np.ndarray) -> np.ndarray:
-    """Whether segments a0–a1 properly cross segments b0–b1 (px; arrays broadcast over
-    their leading axes, the last axis is x, y)."""
-    def orient(p, q, r):
-        return np.sign((q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1]) - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0]))
-
-    return (orient(a0, a1, b0) * orient(a0, a1, b1) < 0) & (orient(b0, b1, a0) * orient(b0, b1, a1) < 0)
-
-
-def _densify(points: np.ndarray, step_px: float = 4.0) -> np.ndarray:
-    """A polyline (n, 2) in display units resampled every ``step_px`` along its length, so
-    a straight stretch between two stored samples still counts as covered ground."""
-    if len(points) < 2:
-        return points
-    seg = np.hypot(*np.diff(points, axis=0).T)
-    s = np.concatenate([[0.0], np.cumsum(seg)])
-    if not np.isfinite(s[-1]) or s[-1] <= 0.0:
-        return points
-    grid = np.linspace(0.0, s[-1], max(2, int(s[-1] / step_px) + 1))
-    return np.column_stack([np.interp(grid, s, points[:, 0]), np.interp(grid, s, points[:, 1])])
 
 
 def _label_box(ax, text: str, size: float, renderer):
@@ -322,7 +307,8 @@ def _area(boxes: np.ndarray, others: np.ndarray) -> np.ndarray:
     return np.where((w > 0) & (h > 0), w * h, 0.0)
 
 
-def _scores(anchor, ends, candidates, boxes, frame, points_px, leaders, segments) -> np.ndarray:
+def _scores(anchor, ends, candidates, boxes, frame, points_px, leaders, segments,
+            path_segs: np.ndarray | None = None, clear: float = 0.0, kept_px: np.ndarray | None = None) -> np.ndarray:
     """Penalty of each candidate placement (see :func:`place_labels`), vectorised."""
     k = len(candidates)
     width = candidates[0, 2] - candidates[0, 0]
@@ -345,7 +331,7 @@ def _scores(anchor, ends, candidates, boxes, frame, points_px, leaders, segments
         a1 = np.array([sg[1] for sg in segments])[None, :, :]
         b0 = np.broadcast_to(anchor, (k, 1, 2))
         b1 = ends[:, None, :]
-        crossed += np.count_nonzero(_segments_cross(b0, b1, a0, a1), axis=1)
+        crossed += np.count_nonzero(segments_cross(b0, b1, a0, a1), axis=1)
     covered = np.zeros(k)
     along = np.zeros(k)
     if len(points_px):
@@ -357,12 +343,19 @@ def _scores(anchor, ends, candidates, boxes, frame, points_px, leaders, segments
         gx = rel[:, 0:1] - u * d[None, :, 0]
         gy = rel[:, 1:2] - u * d[None, :, 1]
         along = np.count_nonzero(gx * gx + gy * gy < 4.0, axis=0).astype(float)  # within 2 px
+    # A leader across a flight path reads as a branch of it, and a box over one hides it.
+    across = np.zeros(k) if path_segs is None else path_crossings(anchor, ends, path_segs, clear)
+    hidden = np.zeros(k)
+    if kept_px is not None and len(kept_px):
+        hidden = np.count_nonzero(_inside(kept_px, candidates), axis=0).astype(float)
     length = np.hypot(ends[:, 0] - anchor[0], ends[:, 1] - anchor[1])
     return (1e7 * (clash > 0) + 100.0 * clash + 1e7 * (outside > 1e-6) + 100.0 * outside + 6e3 * crossed
-            + 25.0 * covered + 60.0 * along + 1.5 * length + 2.0 * np.arange(k))
+            + PATH_CROSSING_PENALTY * across + HIDDEN_PATH_PENALTY * hidden + 25.0 * covered + 60.0 * along
+            + 1.5 * length + 2.0 * np.arange(k))
 
 
-def _plan(anchors, sizes, boxes0, frame, points_px, offsets, margin: float = 0.0):
+def _plan(anchors, sizes, boxes0, frame, points_px, offsets, margin: float = 0.0,
+          path_segs: np.ndarray | None = None, clear: float = 0.0, kept_px: np.ndarray | None = None):
     """Greedy placement in the given order: (total penalty, chosen offset index per label,
     their boxes)."""
     boxes = np.array(boxes0, dtype=float).reshape(-1, 4)
@@ -376,7 +369,11 @@ def _plan(anchors, sizes, boxes0, frame, points_px, offsets, margin: float = 0.0
         if len(points_px):  # only the points a candidate box or leader can touch
             r = reach + width + height
             near = points_px[(np.abs(points_px[:, 0] - anchor[0]) < r) & (np.abs(points_px[:, 1] - anchor[1]) < r)]
-        score = _scores(anchor, ends, candidates, boxes, frame, near, leaders, segments)
+        near_segments = path_segs
+        if path_segs is not None and len(path_segs):  # only those a leader can reach
+            lo, hi = path_segs.min(axis=1), path_segs.max(axis=1)
+            near_segments = path_segs[np.all((hi > anchor - reach) & (lo < anchor + reach), axis=1)]
+        score = _scores(anchor, ends, candidates, boxes, frame, near, leaders, segments, near_segments, clear, kept_px)
         rank = int(np.argmin(score))
         total += float(score[rank])
         chosen.append(rank)
@@ -387,7 +384,8 @@ def _plan(anchors, sizes, boxes0, frame, points_px, offsets, margin: float = 0.0
     return total, chosen, placed
 
 
-def place_labels(ax, labels, avoid: Iterable[np.ndarray] = (), taken: Iterable = (), fontsize: float | None = None):
+def place_labels(ax, labels, avoid: Iterable[np.ndarray] = (), taken: Iterable = (), fontsize: float | None = None,
+                 uncrossed: Iterable[np.ndarray] = ()):
     """Annotate ``ax`` with labels that do not overlap each other or the ``taken`` boxes,
     stay inside the axes and, as far as possible, keep clear of the plotted points in
     ``avoid`` and of each other's leader lines.
@@ -396,7 +394,9 @@ def place_labels(ax, labels, avoid: Iterable[np.ndarray] = (), taken: Iterable =
     another; for each every offset of :data:`LABEL_OFFSETS` is scored and the cheapest
     kept: overlapping an earlier label, a marker (every anchor keeps a small square free)
     or a ``taken`` box (display-space Bboxes) costs most, as does leaving the axes; then a
-    leader line through another label or across another leader; then covering points of
+    leader line across one of the ``uncrossed`` polylines ((n, 2) arrays in data units: a
+    flight path, which no leader should cut and no box hide), or a box over one; then a
+    leader through another label or across another leader; then covering points of
     ``avoid`` ((n, 2) arrays in data units) or running along them; then the leader's
     length. Several orders (as given, reversed, top first, bottom first) are tried and the
     cheapest layout kept. Set the axes limits (and the figure's layout) before calling.
@@ -411,8 +411,10 @@ def place_labels(ax, labels, avoid: Iterable[np.ndarray] = (), taken: Iterable =
     renderer = fig.canvas.get_renderer()
     f = ax.get_window_extent(renderer)
     frame = np.array([f.x0, f.y0, f.x1, f.y1])
-    points = [_densify(ax.transData.transform(np.asarray(p, dtype=float).reshape(-1, 2))) for p in avoid]
+    points = [densify(ax.transData.transform(np.asarray(p, dtype=float).reshape(-1, 2))) for p in avoid]
     points_px = np.vstack(points) if points else np.zeros((0, 2))
+    kept = [densify(ax.transData.transform(np.asarray(p, dtype=float).reshape(-1, 2))) for p in uncrossed]
+    segs, kept_px = path_segments(kept), (np.vstack(kept) if kept else None)
     half = MARKER_HALF_PX * fig.dpi / 100.0
     anchors = [np.asarray(ax.transData.transform((x, y)), dtype=float) for x, y, _, _ in labels]
     boxes0 = [np.array([b.x0, b.y0, b.x1, b.y1]) for b in taken]
@@ -426,7 +428,7 @@ def place_labels(ax, labels, avoid: Iterable[np.ndarray] = (), taken: Iterable =
     best = None
     for order in orders:
         total, chosen, boxes = _plan([anchors[i] for i in order], [sizes[i] for i in order], boxes0, frame,
-                                     points_px, offsets, _label_margin(ax, size))
+                                     points_px, offsets, _label_margin(ax, size), segs, 2.0 * half, kept_px)
         if best is None or total < best[0]:
             best = (total, order, chosen, boxes)
     _, order, chosen, boxes = best

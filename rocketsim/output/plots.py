@@ -47,20 +47,32 @@ def _marker(ax, position: np.ndarray, marker: str, colour: str) -> None:
                depthshade=False, zorder=5)
 
 
-def place_labels_3d(ax, labels: list[tuple[np.ndarray, str, str]], avoid: list[np.ndarray]) -> list:
+def _ascent_points(leg: Leg) -> np.ndarray:
+    """The leg's climb as drawn: its rail, powered and ascent segments (to apogee), (n, 3) m."""
+    parts = [s.y[:, 0:3] for s in leg.segments if s.name in ("rail", "powered", "ascent")]
+    return np.vstack(parts) if parts else np.zeros((0, 3))
+
+
+def place_labels_3d(ax, labels: list[tuple[np.ndarray, str, str]], avoid: list[np.ndarray],
+                    uncrossed: list[np.ndarray] = ()) -> list:
     """Label 3-D points without overlaps: ``labels`` are (position (3,), text, colour).
 
     The 3-D axes cannot hold the 2-D label placer's texts and leader lines, so they go on a
-    transparent 2-D axes laid exactly over it; each point (and each path of ``avoid``,
-    (n, 3) arrays) is projected to the page with the 3-D axes' own projection, and
-    :func:`rocketsim.output.plot_style.place_labels` then keeps the boxes apart, their
-    leaders uncrossed and clear of the paths and of the axes' tick labels. Call after the
-    view and limits are set."""
+    transparent 2-D axes laid exactly over it; each point (and each path of ``avoid`` and
+    ``uncrossed``, (n, 3) arrays) is projected to the page with the 3-D axes' own
+    projection, and :func:`rocketsim.output.plot_style.place_labels` then keeps the boxes
+    apart, their leaders uncrossed and clear of the paths and of the axes' tick labels, and
+    no leader across nor box over an ``uncrossed`` path (the climbs) where another place
+    will do. Call after the view and limits are set."""
     if not labels:
         return []
     fig = ax.figure
     ax.apply_aspect()
-    overlay = fig.add_axes(ax.get_position(), label="labels", zorder=ax.get_zorder() + 1)
+    # As tall as the 3-D axes (the title is above, the legend below) and as wide as the
+    # figure: the margins beside the axes are room for a label that would else have to
+    # cross a climb to find space (the tick labels fill the axes' right-hand side).
+    box = ax.get_position()
+    overlay = fig.add_axes((0.0, box.y0, 1.0, box.height), label="labels", zorder=ax.get_zorder() + 1)
     overlay.set_axis_off()
     overlay.set_xlim(0.0, 1.0)
     overlay.set_ylim(0.0, 1.0)
@@ -76,7 +88,8 @@ def place_labels_3d(ax, labels: list[tuple[np.ndarray, str, str]], avoid: list[n
     renderer = fig.canvas.get_renderer()
     taken = [b for b in (axis.get_tightbbox(renderer) for axis in (ax.xaxis, ax.yaxis, ax.zaxis))
              if b is not None and np.all(np.isfinite(b.extents))]
-    return ps.place_labels(overlay, items, avoid=[page(p) for p in avoid if len(p)], taken=taken)
+    return ps.place_labels(overlay, items, avoid=[page(p) for p in avoid if len(p)], taken=taken,
+                           uncrossed=[page(p) for p in uncrossed if len(p)])
 
 
 def _draw_single(ax, leg: Leg) -> None:
@@ -143,7 +156,7 @@ def _events(ax, legs: list[Leg], staged: bool, roles: dict[str, tuple[bool, int]
         else:
             labels.append((ground.position, _landing_text(ground.position, prefix), colour))
     # Placed together, so that no two boxes overlap and no leader crosses another.
-    place_labels_3d(ax, labels, [_path_points(leg) for leg in legs])
+    place_labels_3d(ax, labels, [_path_points(leg) for leg in legs], [_ascent_points(leg) for leg in legs])
     if landings:
         lines = ["Landings (from the pad)"]
         for word, position in landings:

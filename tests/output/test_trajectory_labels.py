@@ -11,7 +11,7 @@ import pytest
 
 from rocketsim.flight.fly import fly
 from rocketsim.mission.loader import load_mission
-from rocketsim.output.plot_style import _segments_cross
+from rocketsim.output.label_geometry import segments_cross
 from rocketsim.output.plots import trajectory_figure
 
 
@@ -33,7 +33,7 @@ def test_labels_are_apart_and_leaders_uncrossed(repo: Path, name: str) -> None:
     ends = [overlay.transData.transform(np.column_stack([ln.get_xdata(), ln.get_ydata()])) for ln in leaders]
     for i in range(len(ends)):
         for j in range(i + 1, len(ends)):
-            assert not _segments_cross(ends[i][0], ends[i][1], ends[j][0], ends[j][1]), (i, j)
+            assert not segments_cross(ends[i][0], ends[i][1], ends[j][0], ends[j][1]), (i, j)
     ax3d = fig.axes[0]
     ticks = [a.get_tightbbox(renderer) for a in (ax3d.xaxis, ax3d.yaxis, ax3d.zaxis)]
     for t, b in zip(labels, boxes):
