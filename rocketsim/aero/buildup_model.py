@@ -21,8 +21,9 @@ from rocketsim.aero.buildup.tables import AeroTables, aero_tables
 from rocketsim.aero.interface import DRAG_MACH_RE_TABLE, NF_MACH_ROWS, KernelAero
 from rocketsim.values.parts import Part
 
-#: One side booster set beside the body: (one booster's parts, count, surface finish m).
-SideBoosters = tuple[tuple[tuple[Part, ...], int, float], ...]
+#: The side booster sets beside the body: (one booster's parts, count, surface finish m,
+#: the burning nozzles in one booster's base).
+SideBoosters = tuple[tuple[tuple[Part, ...], int, float, tuple[Nozzle, ...]], ...]
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,13 +80,13 @@ def buildup_model(parts: tuple[Part, ...] | list[Part], finish: float, nozzles: 
     """The build-up of a configuration with a body (pure).
 
     ``finish`` is the roughness (m) of surfaces that set none; ``nozzles`` the motors that
-    burn in it (power-on base drag); ``side_boosters`` the bodies beside it whose
-    aerodynamics add to its own (:mod:`rocketsim.aero.buildup.side_bodies`);
+    burn in it (power-on base drag); ``side_boosters`` the bodies beside it (and the
+    motors burning in each one's base) whose aerodynamics add to its own (:mod:`rocketsim.aero.buildup.side_bodies`);
     ``aero_count`` multiplies the coefficients (a set of side boosters flying on together).
     """
     tables = aero_tables(parts, finish, nozzles)
     if aero_count != 1:
         tables = scaled(tables, float(aero_count))
-    for booster_parts, count, booster_finish in side_boosters:
-        tables = combined(tables, side_booster_tables(booster_parts, count, booster_finish, tables))
+    for booster_parts, count, booster_finish, booster_nozzles in side_boosters:
+        tables = combined(tables, side_booster_tables(booster_parts, count, booster_finish, tables, booster_nozzles))
     return BuildupModel(tables)

@@ -30,8 +30,8 @@ def with_pods(airframe: MassProperties, pods) -> MassProperties:
 
 
 def pod_bodies(pods) -> tuple:
-    """The pods as the build-up's side bodies: (one body's parts, count, finish)."""
-    return tuple((pod.parts, pod.count, pod.finish) for pod in pods)
+    """The pods as side bodies: (one body's parts, count, finish, radial position m)."""
+    return tuple((pod.parts, pod.count, pod.finish, pod.radial_position) for pod in pods)
 
 
 def combine_mass(a: MassProperties, b: MassProperties) -> MassProperties:

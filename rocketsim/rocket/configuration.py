@@ -120,6 +120,16 @@ class Configuration:
         return self.aero_model.xcp(mach)
 
 
+def _side_nozzles(mounts: tuple[MotorMount, ...], parts: tuple[Part, ...], count: int,
+                  radial: float) -> tuple[Nozzle, ...]:
+    """The nozzles in one base of a set of ``count`` side bodies of ``parts`` whose axes lie
+    ``radial`` m from the rocket's: the burning mounts on those axes (within the body's
+    radius of them), each body holding its share of the mount's motors, on its own axis."""
+    reach = 0.5 * geometry.max_diameter(parts)
+    on_axis = tuple(m for m in mounts if abs(m.radial_position - radial) <= reach)
+    return tuple(replace(n, count=max(1, round(n.count / count)), radial_m=0.0) for n in nozzles_from_mounts(on_axis))
+
+
 def _base_nozzles(mounts: tuple[MotorMount, ...], aero_count: int) -> tuple[Nozzle, ...]:
     """The nozzles of the burning ``mounts`` as the body's base sees them. The build-up
     counts only those whose axis lies within the base (a pod's motor fills the pod's base,
@@ -141,16 +151,17 @@ def build_configuration(
     recovery: Recovery,
     ignition_time: float = 0.0,
     finish: float = DEFAULT_FINISH_M,
-    side_boosters: tuple[tuple[tuple[Part, ...], int, float], ...] = (),
+    side_boosters: tuple[tuple[tuple[Part, ...], int, float, float], ...] = (),
     aero_count: int = 1,
 ) -> Configuration:
     """Derive every table of one configuration from its parts (pure).
 
     ``motors`` is one mount lit at ``ignition_time`` (s of flight time), None, or the
     configuration's motors with their own ignition times (:class:`LitMotor`).
-    ``side_boosters`` are (one booster's parts, count, finish) beside the body, whose
-    aerodynamics the build-up adds (:mod:`rocketsim.aero.buildup.side_bodies`; their mass
-    is in ``overrides``); ``aero_count`` multiplies the coefficients (a set of side
+    ``side_boosters`` are (one booster's parts, count, finish, radial position m) beside
+    the body, whose aerodynamics the build-up adds (:mod:`rocketsim.aero.buildup.side_bodies`;
+    their mass is in ``overrides``), each base with the jets of the burning motors on its
+    axis; ``aero_count`` multiplies the coefficients (a set of side
     boosters flying on together after it separates).
     """
     if motors is None:
@@ -165,8 +176,11 @@ def build_configuration(
     # stage's copies are equal mounts)
     mounts = {(id(m.mount.motor), m.mount.position, m.mount.radial_position): m.mount
               for m in lit if np.isfinite(m.ignition_s)}
-    model = configured_model(aero, tuple(parts), finish, _base_nozzles(tuple(mounts.values()), aero_count),
-                             side_boosters, aero_count)
+    burning = tuple(mounts.values())
+    # each side body's base holds the jets of the motors on its axis, the core's its own
+    side = tuple((body, count, body_finish, _side_nozzles(burning, body, count, radial))
+                 for body, count, body_finish, radial in side_boosters)
+    model = configured_model(aero, tuple(parts), finish, _base_nozzles(burning, aero_count), side, aero_count)
     return Configuration(
         name=name,
         parts=tuple(parts),

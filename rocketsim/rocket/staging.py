@@ -121,7 +121,7 @@ def stack_configuration(mission: Mission, k: int, separations: dict[int, float],
     for j, st in enumerate(axial):
         below = tuple(q for lower in axial[j + 1:] for q in lower.parts)
         parts += _hide_covered(st.parts, below) if below else st.parts
-    side = tuple((_as_mass(st.parts), st.count, st.finish) for st in stages if st.is_side_boosters)
+    side = tuple((_as_mass(st.parts), st.count, st.finish, st.radial_position) for st in stages if st.is_side_boosters)
     side += tuple(body for st in stages for body in pod_bodies(st.pods))
     bottom = axial[-1]
     return build_configuration(

@@ -1,4 +1,4 @@
-"""Which burning motors fill the core's base: only those whose nozzle sits in it.
+"""Which burning motors fill which base: the core's holds only the nozzles in it, a pod's its own.
 
 Hand calculation (Fleeman 2001 p. 23, the build-up's base drag: C_base = 0.12 + 0.13 M²
 below Mach 1, powered (1 − A_e/A_base)·C_base on the base area, here referred to the core's
@@ -6,7 +6,9 @@ own 0.1 m reference): at Mach 0.3 C_base = 0.1317. The core of side_boosters.tom
 in a 0.1 m base and burns one Cesaroni K660 (54 mm case, exit 0.7 × 54 = 37.8 mm, the
 module's default ratio): power on 0.1317 × (1 − 0.0378²/0.1²) = 0.1317 × 0.857116. Its two
 K660-powered pods exhaust into their own 60 mm bases; were their nozzles counted at the
-core's base too, it would fall to 0.1317 × (1 − 3 × 0.142884).
+core's base too, it would fall to 0.1317 × (1 − 3 × 0.142884). Each pod's base (on the
+pod's own 60 mm reference, before the set is referred to the core's) holds one exit:
+0.1317 × (1 − 0.0378²/0.06²) = 0.1317 × 0.6031.
 """
 
 from __future__ import annotations
@@ -31,10 +33,13 @@ def _mission(separation: str):
     return parse_mission(CORE.replace("{separation}", separation), "boosters.toml", REPO / "missions")
 
 
-def _base_at_mach(tables, mach: float, power_on: bool) -> float:
-    """The first (the core's own) base component's coefficient at ``mach`` (it does not
-    depend on Re)."""
-    base = next(c for c in tables.components if c.kind == "base")
+POD_SHARE = (0.7 * 0.054) ** 2 / 0.06**2  # one K660 exit in a pod's 60 mm base
+
+
+def _base_at_mach(tables, mach: float, power_on: bool, which: int = 0) -> float:
+    """A base component's coefficient at ``mach`` (it does not depend on Re): the first is
+    the core's own, the next a side body's (on that body's own reference area)."""
+    base = [c for c in tables.components if c.kind == "base"][which]
     i = int(np.argmin(np.abs(tables.mach - mach)))
     assert tables.mach[i] == pytest.approx(mach)
     row = (base.base_on if power_on else base.base)[i]
@@ -58,6 +63,9 @@ def test_powered_pods_leave_the_core_base_to_the_core_motor() -> None:
     # the same as the core with its own motor alone
     alone = aero_tables(config.parts, config.finish, (Nozzle(0.054, 1.028 + config.mounts[0].motor.length_m),))
     assert _base_at_mach(tables, 0.3, True) == pytest.approx(_base_at_mach(alone, 0.3, True), rel=1e-12)
+    # and each pod's jet fills the pod's own base
+    assert _base_at_mach(tables, 0.3, False, 1) == pytest.approx(C_BASE_M03, rel=1e-12)
+    assert _base_at_mach(tables, 0.3, True, 1) == pytest.approx(C_BASE_M03 * (1.0 - POD_SHARE), rel=1e-9)
 
 
 def test_side_boosters_in_the_stack_leave_the_core_base_to_the_core_motor() -> None:
@@ -65,6 +73,7 @@ def test_side_boosters_in_the_stack_leave_the_core_base_to_the_core_motor() -> N
     stack = staged_configurations(mission)["core+boosters"]
     tables = stack.aero_model.base.tables
     assert _base_at_mach(tables, 0.3, power_on=True) == pytest.approx(C_BASE_M03 * (1.0 - EXIT_SHARE), rel=1e-9)
+    assert _base_at_mach(tables, 0.3, True, 1) == pytest.approx(C_BASE_M03 * (1.0 - POD_SHARE), rel=1e-9)
 
 
 def test_a_separated_booster_set_fills_each_booster_base_with_its_own_motor() -> None:
@@ -73,7 +82,7 @@ def test_a_separated_booster_set_fills_each_booster_base_with_its_own_motor() ->
     mission = _mission('separation = { event = "burnout", delay = 0.1 }')
     boosters = staged_configurations(mission)["boosters"]
     one = _base_at_mach(boosters.aero_model.base.tables, 0.3, power_on=True)
-    assert one == pytest.approx(C_BASE_M03 * (1.0 - 0.0378**2 / 0.06**2), rel=1e-9)
+    assert one == pytest.approx(C_BASE_M03 * (1.0 - POD_SHARE), rel=1e-9)
 
 
 def test_a_nozzle_off_the_base_does_not_fill_it() -> None:
