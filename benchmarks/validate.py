@@ -40,6 +40,9 @@ ORK_DESIGNS = (
     "three_stage_low_power_rocket", "clustered_motors", "parallel_booster_staging", "tube_fin_rocket",
     "rasaero_01_one_stage", "base_drag_hack_short_wide",
 )
+#: OpenRocket designs the project ships (with their stored simulations): OpenRocket's own
+#: example with powered pods (tests/ork/test_ork_pods.py says where it comes from).
+SHIPPED_ORK = (REPO / "tests" / "ork" / "data" / "pods_powered_with_recovery_deployment.ork",)
 DRAG_KEYS = ("cd", "cd_mach", "cd_mach_power_on")
 
 
@@ -126,16 +129,19 @@ def _stored(ork: Path) -> list[tuple[int, str, float]]:
     return out
 
 
-def openrocket_simulations(reference: Path, designs: tuple[str, ...] = ORK_DESIGNS) -> list[Row]:
-    """Every up-to-date stored simulation of ``designs`` imported and flown by rocketsim."""
+def openrocket_simulations(reference: Path, designs: tuple[str, ...] = ORK_DESIGNS,
+                           shipped: tuple[Path, ...] = SHIPPED_ORK) -> list[Row]:
+    """Every up-to-date stored simulation of ``designs`` (names in the reference's
+    ``openrocket/``) and of the ``shipped`` design files, imported and flown by rocketsim."""
     import tempfile
 
     from rocketsim.importers.design import import_openrocket
 
     rows = []
+    files = [reference / "openrocket" / f"{design}.ork" for design in designs] + list(shipped)
     with tempfile.TemporaryDirectory() as tmp:
-        for design in designs:
-            ork = reference / "openrocket" / f"{design}.ork"
+        for ork in files:
+            design = ork.stem
             for index, status, max_altitude in _stored(ork):
                 if status not in ("uptodate", "loaded"):
                     continue
@@ -185,7 +191,8 @@ def report(reference: Path) -> str:
                "The missions as written: the team's Cd(Mach) curves, thrust curve and weather. This "
                "checks the flight dynamics; RocketPy flew the same inputs."),
         _table("OpenRocket's stored simulations", "OpenRocket", ork, None,
-               "Every up-to-date simulation stored in the reference designs, imported with its motor "
+               "Every up-to-date simulation stored in the reference designs and in OpenRocket's own "
+               "example with powered pods (`tests/ork/data`), imported with its motor "
                "configuration and launch settings and flown with the build-up. OpenRocket flew with "
                "wind turbulence (seed not stored), so a re-run by OpenRocket differs slightly."),
     ]

@@ -211,20 +211,6 @@ def axis_label(quantity: str, unit: str) -> str:
     return f"{quantity} ({unit})" if unit else quantity
 
 
-def warm_up() -> None:
-    """Draw a small throw-away figure (a line, ticks, text at the sizes the figures use) so
-    that a fresh process has loaded its font and renderer before the first real figure: a
-    plot helper calls it while it would otherwise wait for its work (about 40 ms of the
-    first figure's cost moves here)."""
-    fig = new_figure((2.0, 1.5))
-    ax = fig.add_subplot()
-    ax.plot([0.0, 1.0], [0.0, 1.0])
-    for size in (FONT_SIZE, FONT_SIZE + 0.5, FONT_SIZE + 1, FONT_SIZE + 2.5):
-        ax.text(0.1, 0.5, "Ascent 0123456789 m/s²", fontsize=size)
-    fig.canvas.draw()
-    fig.clear()
-
-
 def new_figure(figsize: tuple[float, float] = (7.5, 5.0)) -> Figure:
     """A fresh 2-D figure with an Agg canvas attached (so text can be measured while the
     figure is built, e.g. by :func:`place_labels`). No pyplot, no window."""

@@ -89,13 +89,23 @@ def _second(read_fd: int, helper: int) -> None:
 
 
 def _warm_up() -> None:
-    """Load the font and the renderer once, before the second process is forked, so both
-    start their first figure warm (plot_style.warm_up); skipped if the shared modules did
-    not bring matplotlib in."""
+    """Draw a small throw-away figure (a line, ticks, text at the sizes the figures use)
+    before the second process is forked, so that both start their first real figure with
+    the font and the renderer loaded (about 40 ms of a fresh process's first figure moves
+    here, where the helper would otherwise wait). Skipped unless the shared modules
+    brought rocketsim's plot style (and so matplotlib) in."""
     import sys
 
-    if "rocketsim.output.plot_style" in sys.modules:
-        sys.modules["rocketsim.output.plot_style"].warm_up()
+    style = sys.modules.get("rocketsim.output.plot_style")
+    if style is None:
+        return
+    fig = style.new_figure((2.0, 1.5))
+    ax = fig.add_subplot()
+    ax.plot([0.0, 1.0], [0.0, 1.0])
+    for size in (style.FONT_SIZE, style.FONT_SIZE + 0.5, style.FONT_SIZE + 1, style.FONT_SIZE + 2.5):
+        ax.text(0.1, 0.5, "Ascent 0123456789 m/s²", fontsize=size)
+    fig.canvas.draw()
+    fig.clear()
 
 
 def _child(read_fd: int, also_fd: int, shared: Sequence[str], preload: Sequence[str]) -> None:

@@ -67,12 +67,14 @@ def test_real_flights_with_the_teams_curves(flights_dir: Path) -> None:
 
 def test_openrocket_stored_simulations(reference: Path) -> None:
     """Target: median |error| ≤ 4 %, none beyond 10 %, not all on one side. Held: median
-    1.7 %, worst −3.4 %, 1 of 29 above. (Median 1.2 %, worst −2.9 %, 6 above while the
-    powered base drag subtracted the whole motor case, as OpenRocket does; on the nozzle exit
-    the build-up's drag is above OpenRocket's while a motor burns.)"""
+    1.7 %, worst −3.4 %, 3 of 33 above (the 29 simulations of the reference designs and the
+    4 of OpenRocket's powered-pods example, −1.5 % to +2.3 %). (Median 1.2 %, worst −2.9 %,
+    6 of 29 above while the powered base drag subtracted the whole motor case, as
+    OpenRocket does; on the nozzle exit the build-up's drag is above OpenRocket's while a
+    motor burns.)"""
     rows = validate.openrocket_simulations(reference)
     a = validate.aggregate([r.error for r in rows])
-    assert a.n == 29, [r.label for r in rows]
+    assert a.n == 33, [r.label for r in rows]
     assert a.median_abs <= 0.020, a
     assert abs(a.worst) <= 0.037, a
     assert a.above > 0 and a.below > 0, a
