@@ -297,6 +297,20 @@ def report_context(
 _SLOT = "rocketsim-figure-slot-{}"
 
 
+def _template_cache(jinja2):
+    """jinja2's on-disk cache of the compiled template, in the templates' ``__pycache__``
+    as Python keeps its own bytecode (compiling the template costs a ``fly`` about 70 ms;
+    loading it, a millisecond). jinja2 keys it by the template's source, so an edited
+    template is compiled afresh. None (compile each time) where that folder cannot be
+    written."""
+    folder = TEMPLATE_DIR / "__pycache__"
+    try:
+        folder.mkdir(exist_ok=True)
+    except OSError:
+        return None
+    return jinja2.FileSystemBytecodeCache(str(folder)) if os.access(folder, os.W_OK) else None
+
+
 def render_report(context: Mapping[str, Any], placeholders: bool = False) -> str:
     """The HTML page of a :func:`report_context` (jinja2, autoescaping on). The figure
     files it lists are read now and embedded (a missing one is left out), or, with
@@ -305,7 +319,8 @@ def render_report(context: Mapping[str, Any], placeholders: bool = False) -> str
     import jinja2
 
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)), autoescape=True,
-                             undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True)
+                             undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True,
+                             bytecode_cache=_template_cache(jinja2))
     page = {k: v for k, v in context.items() if k != "figure_files"}
     files = context.get("figure_files", ())
     if placeholders:

@@ -393,3 +393,23 @@ def test_page_rendered_ahead_of_its_figures_is_the_same_page(reports, tmp_path: 
     ahead = render_report(context, placeholders=True)
     assert "data:image/png;base64," not in ahead  # nothing read yet
     assert embed_figures(ahead, context["figure_files"]) == render_report(context)
+
+
+def test_the_compiled_template_cache_renders_the_same_page(monkeypatch, tmp_path, repo) -> None:
+    """The report's template is compiled once into an on-disk cache (jinja2's bytecode
+    cache); a page rendered from the cache is the page compiled afresh, and a folder that
+    cannot hold the cache leaves the template compiled each time."""
+    from rocketsim.output import report
+
+    mission = load_mission(repo / "missions" / "clv2s1_k660.toml")
+    result = fly(mission)
+    context = run_files("fly", result, flight_summary(result), mission, tmp_path).context
+    monkeypatch.setattr(report, "TEMPLATE_DIR", tmp_path / "templates")
+    (tmp_path / "templates").mkdir()
+    (tmp_path / "templates" / report.TEMPLATE).write_text((Path(report.__file__).parent / "templates" / report.TEMPLATE).read_text())
+    fresh = render_report(context, placeholders=True)  # compiled, and written to the cache
+    assert list((tmp_path / "templates" / "__pycache__").iterdir()), "no compiled template was cached"
+    assert render_report(context, placeholders=True) == fresh  # loaded from the cache
+    monkeypatch.setattr(report.os, "access", lambda *a: False)
+    assert report._template_cache(__import__("jinja2")) is None
+    assert render_report(context, placeholders=True) == fresh
