@@ -20,7 +20,6 @@ from rocketsim.flight.summary import flight_summary
 from rocketsim.atomic import atomic_write_text
 from rocketsim.output.tables import ascent_table, descent_table, flight_variables, write_csv
 
-FIGURE_DPI = 150
 
 
 def summary_json(result, extra: dict | None = None) -> str:
@@ -56,10 +55,9 @@ def write_trajectory_png(result, path: str | os.PathLike[str], target: tuple[flo
     """Render ``trajectory.png`` of ``result`` to ``path`` atomically."""
     # matplotlib (with mplot3d) is imported here, when a plot is drawn: it is the largest
     # import of a ``rocketsim fly`` process.
-    from rocketsim.output.figure_file import save_figure
-    from rocketsim.output.plots import trajectory_figure
+    from rocketsim.output.trajectory_png import write_trajectory_png as draw
 
-    return save_figure(trajectory_figure(result, target=target), path, dpi=FIGURE_DPI)
+    return draw(result, path, target)
 
 
 #: Something that draws the trajectory: (result, path, target) → path written.

@@ -38,11 +38,10 @@ Job = tuple  # (function, args): a picklable module-level function writing one f
 
 #: What ``fly``'s helper imports while the parent works: first the modules both of its
 #: processes draw with (:data:`FLY_SHARED`: flight.png's), then, once the second process
-#: is forked, the helper's own (:data:`FLY_FIGURES`: trajectory.png's 3-D plot and the
-#: flight result it unpickles). The Monte Carlo names its own,
+#: is forked, the helper's own (:data:`FLY_FIGURES`: trajectory.png's 3-D plot). The Monte Carlo names its own,
 #: :data:`rocketsim.monte.files.MONTE_FIGURES`.
 FLY_SHARED = ("rocketsim.output.flight_plot",)
-FLY_FIGURES = ("rocketsim.output.plots", "rocketsim.output.flight_files")
+FLY_FIGURES = ("rocketsim.output.plots",)
 
 _HEADER = struct.Struct("<Q")  # payload length, bytes
 
@@ -222,10 +221,13 @@ class PlotWorker:
 
     def submit_trajectory(self, result, path: Path, target: tuple[float, float] | None = None,
                           also: Sequence[Job] = (), then: Sequence[Job] = ()) -> None:
-        """``fly``: send ``trajectory.png`` of ``result`` (and the other jobs) at once."""
-        from rocketsim.output.flight_files import write_trajectory_png
+        """``fly``: send ``trajectory.png`` of ``result`` (and the other jobs) at once. The
+        helper gets the flight's positions and names only (TrajectoryData), so it never
+        imports the flight's modules."""
+        from rocketsim.output.trajectory_data import trajectory_data
+        from rocketsim.output.trajectory_png import write_trajectory_png
 
-        self.submit([(write_trajectory_png, (result, Path(path), target))], also, then)
+        self.submit([(write_trajectory_png, (trajectory_data(result), Path(path), target))], also, then)
 
     def write(self, result, path: Path, target: tuple[float, float] | None = None,
               also: Sequence[Job] = (), then: Sequence[Job] = ()) -> Path:

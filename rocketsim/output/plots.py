@@ -1,7 +1,9 @@
 """The 3-D flight-path plot (manual Fig. 1 single stage, Fig. 2 two stages).
 
 ``trajectory_figure`` returns a :class:`matplotlib.figure.Figure` and never shows it;
-:func:`rocketsim.output.figure_file.save_figure` writes it. Axes are metres east / north / up
+:func:`rocketsim.output.trajectory_png.write_trajectory_png` writes it. It draws from a
+:class:`~rocketsim.output.trajectory_data.TrajectoryData` (or a FlightResult, converted),
+so this module needs none of the flight's own modules. Axes are metres east / north / up
 from the pad with one scale on all three.
 """
 
@@ -10,11 +12,9 @@ from __future__ import annotations
 import numpy as np
 from mpl_toolkits.mplot3d import proj3d
 
-from rocketsim.flight.events import EventKind
 from rocketsim.flight.frames import vector_to_bearing
-from rocketsim.flight.legs import Leg
 from rocketsim.output import plot_style as ps
-from rocketsim.output.flight_curves import leg_roles
+from rocketsim.output.trajectory_data import PathLeg, TrajectoryData, trajectory_data
 from rocketsim.values.stage_roles import ToolboxRole
 
 def _stage_word(name: str, stack: bool, order: int, n_stages: int) -> str:
@@ -32,8 +32,8 @@ def _stage_word(name: str, stack: bool, order: int, n_stages: int) -> str:
 
 
 
-def _path_points(leg: Leg) -> np.ndarray:
-    return np.vstack([s.y[:, 0:3] for s in leg.segments]) if leg.segments else np.zeros((0, 3))
+def _path_points(leg: PathLeg) -> np.ndarray:
+    return np.vstack([s.positions for s in leg.segments]) if leg.segments else np.zeros((0, 3))
 
 
 def _landing_text(position: np.ndarray, prefix: str) -> str:
@@ -47,9 +47,9 @@ def _marker(ax, position: np.ndarray, marker: str, colour: str) -> None:
                depthshade=False, zorder=5)
 
 
-def _ascent_points(leg: Leg) -> np.ndarray:
+def _ascent_points(leg: PathLeg) -> np.ndarray:
     """The leg's climb as drawn: its rail, powered and ascent segments (to apogee), (n, 3) m."""
-    parts = [s.y[:, 0:3] for s in leg.segments if s.name in ("rail", "powered", "ascent")]
+    parts = [s.positions for s in leg.segments if s.name in ("rail", "powered", "ascent")]
     return np.vstack(parts) if parts else np.zeros((0, 3))
 
 
@@ -92,16 +92,16 @@ def place_labels_3d(ax, labels: list[tuple[np.ndarray, str, str]], avoid: list[n
                            uncrossed=[page(p) for p in uncrossed if len(p)])
 
 
-def _draw_single(ax, leg: Leg) -> None:
+def _draw_single(ax, leg: PathLeg) -> None:
     seen: set[str] = set()
     for seg in leg.segments:
         label = ps.SEGMENT_LABELS.get(seg.name, seg.name)
-        ax.plot(seg.y[:, 0], seg.y[:, 1], seg.y[:, 2], color=ps.segment_colour(seg.name), linewidth=1.8,
+        ax.plot(seg.positions[:, 0], seg.positions[:, 1], seg.positions[:, 2], color=ps.segment_colour(seg.name), linewidth=1.8,
                 linestyle=ps.SEGMENT_LINESTYLES.get(seg.name, "-"), label=None if label in seen else label)
         seen.add(label)
 
 
-def _draw_staged(ax, legs: list[Leg], roles: dict[str, tuple[bool, int]], n_stages: int) -> None:
+def _draw_staged(ax, legs: list[PathLeg], roles: dict[str, tuple[bool, int]], n_stages: int) -> None:
     canopies = [name for name in ("drogue", "main") if any(s.name == name for leg in legs for s in leg.segments)]
     for leg in legs:
         stack, order = roles[leg.name]
@@ -111,17 +111,17 @@ def _draw_staged(ax, legs: list[Leg], roles: dict[str, tuple[bool, int]], n_stag
             label = None
             if first:
                 word = _stage_word(leg.name, stack, order, n_stages)
-                named = not stack and leg.config.name.lower() not in word
-                label = f"{word} ({leg.config.name})" if named else word
+                named = not stack and leg.config_name.lower() not in word
+                label = f"{word} ({leg.config_name})" if named else word
                 first = False
-            ax.plot(seg.y[:, 0], seg.y[:, 1], seg.y[:, 2], color=colour, linewidth=1.8,
+            ax.plot(seg.positions[:, 0], seg.positions[:, 1], seg.positions[:, 2], color=colour, linewidth=1.8,
                     linestyle=ps.SEGMENT_LINESTYLES.get(seg.name, "-"), label=label)
     for name in canopies:  # legend keys for the line styles (no data)
         ax.plot([], [], [], color="0.25", linewidth=1.4, linestyle=ps.SEGMENT_LINESTYLES[name],
                 label=f"under {name}")
 
 
-def _ground_track(ax, legs: list[Leg]) -> None:
+def _ground_track(ax, legs: list[PathLeg]) -> None:
     """The path's shadow on the ground plane, to read the 3-D view."""
     first = True
     for leg in legs:
@@ -132,7 +132,7 @@ def _ground_track(ax, legs: list[Leg]) -> None:
             first = False
 
 
-def _events(ax, legs: list[Leg], staged: bool, roles: dict[str, tuple[bool, int]], n_stages: int) -> None:
+def _events(ax, legs: list[PathLeg], staged: bool, roles: dict[str, tuple[bool, int]], n_stages: int) -> None:
     many = staged and n_stages > 2
     landings: list[tuple[str, np.ndarray]] = []
     labels: list[tuple[np.ndarray, str, str]] = []
@@ -141,20 +141,20 @@ def _events(ax, legs: list[Leg], staged: bool, roles: dict[str, tuple[bool, int]
         colour = ps.stage_colour(leg.name, stack, order, n_stages) if staged else "tab:blue"
         word = _stage_word(leg.name, stack, order, n_stages)
         prefix = f"{word[:1].upper()}{word[1:]} " if staged else ""
-        apogee = leg.event(EventKind.APOGEE)
+        apogee = leg.apogee
         if apogee is not None:
-            _marker(ax, apogee.position, "o", colour if staged else "gold")
-            labels.append((apogee.position, f"{prefix}apogee\n{apogee.position[2]:,.0f} m above the pad", colour))
-        ground = leg.event(EventKind.GROUND)
+            _marker(ax, apogee, "o", colour if staged else "gold")
+            labels.append((apogee, f"{prefix}apogee\n{apogee[2]:,.0f} m above the pad", colour))
+        ground = leg.ground
         if ground is None:
             continue
-        _marker(ax, ground.position, "v", colour if staged else "tab:green")
+        _marker(ax, ground, "v", colour if staged else "tab:green")
         if many:
             # Three stages or more land close together at this scale: their markers, and one
             # label for all of them (one label each would stack on each other).
-            landings.append((word, ground.position))
+            landings.append((word, ground))
         else:
-            labels.append((ground.position, _landing_text(ground.position, prefix), colour))
+            labels.append((ground, _landing_text(ground, prefix), colour))
     # Placed together, so that no two boxes overlap and no leader crosses another.
     place_labels_3d(ax, labels, [_path_points(leg) for leg in legs], [_ascent_points(leg) for leg in legs])
     if landings:
@@ -169,8 +169,9 @@ def _events(ax, legs: list[Leg], staged: bool, roles: dict[str, tuple[bool, int]
                                             "alpha": 0.9})
 
 
-def trajectory_figure(result, target: tuple[float, float] | None = None):
-    """3-D flight path of a :class:`~rocketsim.flight.fly.FlightResult`.
+def trajectory_figure(data, target: tuple[float, float] | None = None):
+    """3-D flight path of a :class:`~rocketsim.output.trajectory_data.TrajectoryData` or a
+    :class:`~rocketsim.flight.fly.FlightResult`.
 
     Single stage: ascent, ballistic, drogue and main phases in their own colours; staged
     (manual Fig. 2): stages joined green, the upper stage blue, the booster red (any
@@ -178,9 +179,10 @@ def trajectory_figure(result, target: tuple[float, float] | None = None):
     marked and labelled (altitude above the pad; distance and bearing from the pad), the
     pad too, and ``target`` (east, north in m) with a cross when given (delivery).
     """
+    result = data if isinstance(data, TrajectoryData) else trajectory_data(data)
     legs = list(result.legs)
-    staged = bool(result.is_staged)
-    roles = leg_roles(result)
+    staged = result.is_staged
+    roles = result.roles
     n_stages = sum(1 for leg in legs if not roles[leg.name][0])
     fig, ax = ps.new_3d_figure()
     points = [_path_points(leg) for leg in legs]
@@ -206,3 +208,4 @@ def trajectory_figure(result, target: tuple[float, float] | None = None):
         subtitle += " · ballistic failure (no canopy)"
     ax.set_title(f"{result.mission_name}\n{subtitle}", fontsize=ps.FONT_SIZE + 1.5)
     return fig
+
