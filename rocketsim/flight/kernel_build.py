@@ -26,6 +26,7 @@ import shutil
 import sys
 import sysconfig
 import tempfile
+import warnings
 from importlib import metadata
 from pathlib import Path
 
@@ -38,8 +39,10 @@ MODULE_NAME = "_rocketsim_flight_kernel"
 #: Every module whose functions are compiled into the kernel, relative to the package:
 #: the integrator, the dynamics, the table look-ups, the index layout and the aerodynamic
 #: helpers the dynamics call (``tests/flight/test_compiled_kernel.py`` checks that this
-#: list names every module that defines kernel code).
+#: list names every module that defines kernel code), and this module (the exported
+#: signatures).
 KERNEL_SOURCES = (
+    "flight/kernel_build.py",
     "flight/integrator.py",
     "flight/dynamics.py",
     "flight/tables.py",
@@ -123,7 +126,11 @@ def build_kernel(folder: Path, key: str) -> Path:
     seconds). Written under a temporary name and renamed, so a process that loads it never
     sees half a file and two processes building at once both leave a whole one. Other
     builds' files in ``folder`` are removed (they belong to older sources)."""
-    from numba.pycc import CC
+    # numba marks pycc "pending deprecation" (a replacement is being developed); the day it
+    # is gone this import fails and the flight falls back to the JIT (rocketsim.flight.kernel).
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", PendingDeprecationWarning)
+        from numba.pycc import CC
 
     from rocketsim.flight import integrator
 
