@@ -66,8 +66,8 @@ def fly(
     """Simulate one flight and its recovery (CSVs, flight variables, summary.json, trajectory.png,
     flight.png, report.html; flight.kml when the site has a latitude and longitude)."""
     # The entry point has usually forked the plot helper already (early_worker); when this
-    # command forks its own (run in-process), the helper inherits these (the flight modules
-    # it unpickles the result with); the mission loader, which it never needs, comes after.
+    # command forks its own (run in-process), the helper inherits what is imported here;
+    # the mission loader, which it never needs, comes after.
     from rocketsim.flight.fly import fly as fly_mission
     from rocketsim.flight.fly import prepare
     from rocketsim.output.fly_folder import write_fly_outputs

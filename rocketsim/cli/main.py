@@ -1,14 +1,13 @@
 """The ``rocketsim`` command: a thin typer layer over the library (docs/commands.md).
 
 Each command lives in its own module with a ``register(app)`` function; this file is only
-the list of commands, ``--version``, and the process-level behaviour of :func:`main`. The
-modules import the library inside their command functions, so ``rocketsim --help`` stays
-fast.
+the list of commands, ``--version``, and the process-level behaviour of :func:`run` (the
+console entry point, :mod:`rocketsim.cli.entry`, calls it). The modules import the library
+inside their command functions, so ``rocketsim --help`` stays fast.
 """
 
 from __future__ import annotations
 
-import os
 import sys
 import warnings
 from pathlib import Path

@@ -105,6 +105,7 @@ GAMMA_AIR = 1.4
 for _function in (*compressibility.KERNEL_FUNCTIONS, *incidence.KERNEL_FUNCTIONS):
     register_jitable(_function)
 
+
 @njit(cache=True, error_model="numpy")
 def gravity(g0: float, r_earth: float, altitude_asl: float) -> float:
     """Inverse-square gravity at ``altitude_asl`` m above mean sea level, m/s²."""
