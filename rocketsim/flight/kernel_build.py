@@ -124,8 +124,8 @@ def build_kernel(folder: Path, key: str) -> Path:
     """Compile the kernel into ``folder`` as :func:`kernel_file_name` (``key``); returns its
     path. About as long as numba's first JIT compilation of the same functions (tens of
     seconds). Written under a temporary name and renamed, so a process that loads it never
-    sees half a file and two processes building at once both leave a whole one. Other
-    builds' files in ``folder`` are removed (they belong to older sources)."""
+    sees half a file and two processes building at once both leave a whole one. This
+    interpreter's other builds in ``folder`` are removed (they belong to older sources)."""
     # numba marks pycc "pending deprecation" (a replacement is being developed); the day it
     # is gone this import fails and the flight falls back to the JIT (rocketsim.flight.kernel).
     with warnings.catch_warnings():
@@ -146,7 +146,9 @@ def build_kernel(folder: Path, key: str) -> Path:
         cc.export("diagnostics", diagnostics_signature)(integrator.diagnostics.py_func)
         cc.compile()
         os.replace(Path(work) / cc.output_file, target)
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     for old in folder.glob("kernel-*"):
-        if old != target and old.suffix == target.suffix:
+        # Only this interpreter's older builds: another Python sharing the folder keeps its own.
+        if old != target and old.name.endswith(suffix):
             old.unlink(missing_ok=True)
     return target
