@@ -79,10 +79,18 @@ def _load(path: Path) -> ModuleType:
     return module
 
 
+@functools.cache
+def _current_key() -> str:
+    """This process's build key: its sources and toolchain do not change while it runs
+    (numba does not reload them either), so the files are hashed once, not at each
+    question asked before the first flight."""
+    return kb.kernel_key()
+
+
 def compiled_path() -> Path | None:
     """The ahead-of-time build of the current sources, if one of the cache folders holds
     it (nothing is compiled)."""
-    name = kb.kernel_file_name(kb.kernel_key())
+    name = kb.kernel_file_name(_current_key())
     for folder in kb.cache_folders():
         if (folder / name).is_file():
             return folder / name
@@ -98,7 +106,7 @@ def _writable(folder: Path) -> bool:
 
 
 def _build() -> Path:
-    key = kb.kernel_key()
+    key = _current_key()
     for folder in kb.cache_folders():
         if _writable(folder):
             return kb.build_kernel(folder, key)

@@ -19,6 +19,7 @@ from typing import Callable
 from rocketsim.flight.summary import flight_summary
 from rocketsim.atomic import atomic_write_text
 from rocketsim.output.tables import ascent_table, descent_table, flight_variables, write_csv
+from rocketsim.output.trajectory_png import write_trajectory_png  # imports matplotlib only when it draws
 
 
 
@@ -49,15 +50,6 @@ def file_stem(name: str) -> str:
 
 
 _TABLES = {"ascent": ascent_table, "descent": descent_table, "variables": flight_variables}
-
-
-def write_trajectory_png(result, path: str | os.PathLike[str], target: tuple[float, float] | None = None) -> Path:
-    """Render ``trajectory.png`` of ``result`` to ``path`` atomically."""
-    # matplotlib (with mplot3d) is imported here, when a plot is drawn: it is the largest
-    # import of a ``rocketsim fly`` process.
-    from rocketsim.output.trajectory_png import write_trajectory_png as draw
-
-    return draw(result, path, target)
 
 
 #: Something that draws the trajectory: (result, path, target) → path written.
