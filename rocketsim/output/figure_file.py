@@ -12,7 +12,8 @@ from rocketsim.atomic import atomic_write_bytes
 
 
 def save_figure(fig: Any, path: str | os.PathLike[str], dpi: int = 150, fmt: str | None = None) -> Path:
-    """Render a matplotlib ``fig`` to ``path`` atomically (tight bounding box), then close it.
+    """Render a matplotlib ``fig`` to ``path`` atomically (tight bounding box), then release
+    it from pyplot if pyplot made it.
 
     The image is rendered into memory first, so a failure while drawing leaves no file.
     ``fmt`` defaults to the path's suffix (``png``, ``svg``, ``pdf``). A PNG is drawn once
@@ -22,6 +23,8 @@ def save_figure(fig: Any, path: str | os.PathLike[str], dpi: int = 150, fmt: str
     target = Path(path)
     fmt = fmt or (target.suffix.lstrip(".").lower() or "png")
     pad_inches = 0.15
+    # Taken before rendering: tight_png gives the figure a canvas of its own (no manager).
+    made_by_pyplot = getattr(getattr(fig, "canvas", None), "manager", None) is not None
     try:
         data = None
         if fmt == "png":
@@ -33,16 +36,16 @@ def save_figure(fig: Any, path: str | os.PathLike[str], dpi: int = 150, fmt: str
             fig.savefig(buf, format=fmt, dpi=dpi, bbox_inches="tight", pad_inches=pad_inches)
             data = buf.getvalue()
     finally:
-        _close_figure(fig)
+        if made_by_pyplot:
+            _close_pyplot_figure(fig)
     return atomic_write_bytes(target, data)
 
 
-def _close_figure(fig: Any) -> None:
-    """Release a figure: remove it from pyplot's registry when pyplot made it, and drop
-    its artists (figures from :mod:`rocketsim.output.plots` never enter pyplot)."""
-    manager = getattr(getattr(fig, "canvas", None), "manager", None)
-    if manager is not None:
-        import matplotlib.pyplot as plt  # only when pyplot already manages the figure
+def _close_pyplot_figure(fig: Any) -> None:
+    """Remove ``fig`` from pyplot's registry, which keeps it (and its memory) until closed.
+    Figures from :mod:`rocketsim.output.plots` never enter pyplot and are freed with their
+    last reference; none is cleared (``Figure.clear`` re-creates every axes' ticks, a tenth
+    of a figure's drawing time for nothing)."""
+    import matplotlib.pyplot as plt  # only when pyplot already manages the figure
 
-        plt.close(fig)
-    fig.clear()
+    plt.close(fig)

@@ -389,8 +389,5 @@ def write_flight_png(data, path: str | os.PathLike[str], dpi: int = FLIGHT_PNG_D
 
     fig = flight_figure(data)
     buf = io.BytesIO()
-    try:
-        fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
-    finally:
-        fig.clear()
+    fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
     return atomic_write_bytes(path, buf.getvalue())

@@ -56,6 +56,12 @@ def write_fly_outputs(result, mission, folder: str | os.PathLike[str], *, units:
     if on_summary is not None:
         on_summary(summary)
     extra = run_files("fly", result, summary, mission, out, units=units, figures=figures)
+    # Imported when the files are written rather than with this module (which the CLI
+    # imports before forking the plot helper): the helper never writes the KML. Written
+    # before the figures are waited for, while the helper draws them.
+    from rocketsim.output.flight_kml import write_flight_kml
+
+    kml = write_flight_kml(result, out / "flight.kml", mission.name)  # None: the site has no position
     page: str | None = None
     if plots is not None:
         page = render_report(extra.context, placeholders=True)
@@ -63,11 +69,6 @@ def write_fly_outputs(result, mission, folder: str | os.PathLike[str], *, units:
     else:
         written = write_flight_outputs(result, out)
         run_jobs(extra.figures)
-    # Imported when the files are written rather than with this module (which the CLI
-    # imports before forking the plot helper): the helper never writes the KML.
-    from rocketsim.output.flight_kml import write_flight_kml
-
-    kml = write_flight_kml(result, out / "flight.kml", mission.name)  # None: the site has no position
     written += [kml] if kml is not None else []
     written += [*extra.paths[:-1], write_report(extra.report_path, extra.context, page)]
     return summary, written

@@ -23,6 +23,7 @@ Carlo workers) inherit the pipe's write end, so the helper cannot wait for end-o
 
 from __future__ import annotations
 
+import gc
 import importlib
 import os
 import pickle
@@ -87,32 +88,16 @@ def _second(read_fd: int, helper: int) -> None:
         os._exit(status)
 
 
-def _warm_up() -> None:
-    """Draw a small throw-away figure (a line, ticks, text at the sizes the figures use)
-    before the second process is forked, so that both start their first real figure with
-    the font and the renderer loaded (about 40 ms of a fresh process's first figure moves
-    here, where the helper would otherwise wait). Skipped unless the shared modules
-    brought rocketsim's plot style (and so matplotlib) in."""
-    import sys
-
-    style = sys.modules.get("rocketsim.output.plot_style")
-    if style is None:
-        return
-    fig = style.new_figure((2.0, 1.5))
-    ax = fig.add_subplot()
-    ax.plot([0.0, 1.0], [0.0, 1.0])
-    for size in (style.FONT_SIZE, style.FONT_SIZE + 0.5, style.FONT_SIZE + 1, style.FONT_SIZE + 2.5):
-        ax.text(0.1, 0.5, "Ascent 0123456789 m/s²", fontsize=size)
-    fig.canvas.draw()
-    fig.clear()
-
-
 def _child(read_fd: int, also_fd: int, shared: Sequence[str], preload: Sequence[str]) -> None:
     code = 1
     try:
         for module in shared:  # what both processes draw with, imported once
             importlib.import_module(module)
-        _warm_up()
+        # Everything imported so far is shared with the second process: frozen, the
+        # collector of either process never walks it, so never writes to (and so copies)
+        # the pages it shares (gc.freeze's purpose; a throw-away warm-up figure drawn here
+        # instead cost the second process more than it saved it, measured).
+        gc.freeze()
         helper = os.getpid()
         pid = os.fork()
         if pid == 0:

@@ -78,13 +78,25 @@ def test_unknown_mode_is_refused(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_save_figure_writes_a_png_and_clears_the_figure(tmp_path):
+def test_save_figure_writes_a_png(tmp_path):
     fig = Figure()
     fig.add_subplot().plot([0, 1], [0, 1])
     path = save_figure(fig, tmp_path / "f.png", dpi=50)
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert fig.axes == []
     assert [p.name for p in tmp_path.iterdir()] == ["f.png"]
+
+
+def test_save_figure_closes_a_pyplot_figure(tmp_path):
+    # A figure pyplot made stays in pyplot's registry (and memory) until closed: save_figure
+    # closes it. Figures rocketsim makes never enter pyplot and are freed with their last
+    # reference, so they are not cleared (clearing re-creates every axes' ticks: time).
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure()
+    fig.add_subplot().plot([0, 1], [0, 1])
+    number = fig.number
+    save_figure(fig, tmp_path / "f.png", dpi=50)
+    assert number not in plt.get_fignums()
 
 
 def test_save_figure_that_fails_to_render_writes_nothing(tmp_path):
