@@ -115,9 +115,31 @@ def _upper(values: list[np.ndarray], headroom: float, floor: float = 1.0) -> flo
     return max(top, floor) * headroom
 
 
-def _draw_column(axes, curves: FlightCurves, column: str, window: tuple[float, float], seen: dict) -> list[np.ndarray]:
-    """Altitude, speed (and, given a third axes, acceleration) lines of ``column``;
-    returns the altitude points drawn (for the labels to keep clear of)."""
+def _line_keys(curves: FlightCurves, columns: tuple[str, ...]) -> dict[str, tuple[str, str]]:
+    """The legend's entries, {label: (colour, line style)}, in the order the lines of
+    ``columns`` are drawn: a staged flight's stages (and its canopies' line styles), a
+    single stage's phases."""
+    seen: dict[str, tuple[str, str]] = {}
+    for column in columns:
+        for stage in curves.stages:
+            for p in stage.phases:
+                if _part(stage, p, column) is None:
+                    continue
+                colour = _colour(curves, stage, p.phase)
+                style = ps.SEGMENT_LINESTYLES.get(p.phase, "-")
+                if curves.staged:
+                    seen.setdefault(stage.label, (colour, "-"))
+                    if p.phase in CANOPY_PHASES:
+                        seen.setdefault(f"under {p.phase}", ("0.3", style))
+                else:
+                    seen.setdefault(ps.SEGMENT_LABELS.get(p.phase, p.phase), (colour, style))
+    return seen
+
+
+def _draw_column(axes, curves: FlightCurves, column: str, window: tuple[float, float]) -> list[np.ndarray]:
+    """Altitude, speed (and, given a third axes, acceleration) lines of ``column`` (an
+    axes of None: a panel not drawn in this part of the figure); returns the altitude
+    points (for the labels to keep clear of)."""
     alt_pts: list[np.ndarray] = []
     values: dict[str, list[np.ndarray]] = {"alt": [], "speed": [], "acc": []}
     for stage in curves.stages:
@@ -129,24 +151,22 @@ def _draw_column(axes, curves: FlightCurves, column: str, window: tuple[float, f
             style = ps.SEGMENT_LINESTYLES.get(p.phase, "-")
             acc = p.axial_acceleration_mps2 if p.axial_acceleration_mps2 is not None else p.acceleration_mps2
             for ax, y, name in zip(axes, (p.altitude_m, p.speed_mps, acc), ("alt", "speed", "acc")):
-                ax.plot(p.t[sl], y[sl], color=colour, linestyle=style, linewidth=1.7, zorder=3)
+                if ax is not None:
+                    ax.plot(p.t[sl], y[sl], color=colour, linestyle=style, linewidth=1.7, zorder=3)
                 values[name].append(y[sl])
-            if curves.staged:
-                seen.setdefault(stage.label, (colour, "-"))
-                if p.phase in ("drogue", "main"):
-                    seen.setdefault(f"under {p.phase}", ("0.3", style))
-            else:
-                seen.setdefault(ps.SEGMENT_LABELS.get(p.phase, p.phase), (colour, style))
             alt_pts.append(np.column_stack([p.t[sl], p.altitude_m[sl]]))
-    axes[0].set_ylim(0.0, _upper(values["alt"], 1.35))
-    axes[1].set_ylim(0.0, _upper(values["speed"], 1.25 if len(axes) == 2 else 1.1))
+    limits = [(0.0, _upper(values["alt"], 1.35)), (0.0, _upper(values["speed"], 1.25 if len(axes) == 2 else 1.1))]
+    for ax, limit in zip(axes, limits):
+        if ax is not None:
+            ax.set_ylim(*limit)
     if len(axes) > 2:  # signed: the coast's deceleration below zero
         finite = [v[np.isfinite(v)] for v in values["acc"]]
         low = min((float(np.min(v)) for v in finite if len(v)), default=0.0)
         axes[2].set_ylim(min(0.0, 1.2 * low), _upper(finite, 1.1))
         axes[2].axhline(0.0, color="0.55", linewidth=0.7, zorder=1)
     for ax in axes:
-        ax.set_xlim(*window)
+        if ax is not None:
+            ax.set_xlim(*window)
     return alt_pts
 
 
@@ -190,25 +210,30 @@ def _grouped(stage: StageCurves, column: str, window) -> list[list[Mark]]:
 
 
 def _draw_events(axes, curves: FlightCurves, window, column: str, avoid: list[np.ndarray]):
-    """Markers and labels on the altitude panel, thin vertical lines through the others.
-    (Markers are plain line markers and each panel's event lines one artist: a figure
-    with a dozen events draws a fifth faster than with scatter and axvline artists.)"""
+    """Markers and labels on the altitude panel, thin vertical lines through the others
+    (an axes of None: not drawn in this part of the figure). (Markers are plain line
+    markers and each panel's event lines one artist: a figure with a dozen events draws a
+    fifth faster than with scatter and axvline artists.)"""
     labels, times = [], set()
     for stage in curves.stages:
         colour = stage_colour(stage) if curves.staged else "0.2"
         for group in _grouped(stage, column, window):
             m = group[0]
+            times.add(round(m.time_s, 6))
+            if axes[0] is None:
+                continue
             axes[0].plot([m.time_s], [m.altitude_m], linestyle="none", marker=ps.event_marker(m.kind), markersize=7,
                          color=colour, markeredgecolor="black", markeredgewidth=0.6, zorder=5)
-            times.add(round(m.time_s, 6))
             labels.append((m.time_s, m.altitude_m, _mark_label(stage, group, curves.staged), colour))
     if times:
         xs = np.array([[t, t, np.nan] for t in sorted(times)]).ravel()
         ys = np.array([[0.0, 1.0, np.nan]] * len(times)).ravel()
         for ax in axes[1:]:
-            ax.plot(xs, ys, transform=ax.get_xaxis_transform(), **ps.EVENT_LINE)
-    labels.sort(key=lambda label: label[0])  # left to right: each label takes the room beside its event
-    return ps.place_labels(axes[0], labels, avoid=avoid)
+            if ax is not None:
+                ax.plot(xs, ys, transform=ax.get_xaxis_transform(), **ps.EVENT_LINE)
+    if axes[0] is not None:
+        labels.sort(key=lambda label: label[0])  # left to right: each label takes the room beside its event
+        ps.place_labels(axes[0], labels, avoid=avoid)
 
 
 #: A canopy's opening shock is the largest acceleration within this long after it opens, s.
@@ -314,68 +339,94 @@ def _legend(fig, cell, seen: dict, low: float) -> None:
 def _time_grid(axes, window: tuple[float, float]) -> None:
     """The column's time ticks on its bottom panel only; the panels above get the same
     vertical grid lines as one line each, and no tick objects (matplotlib makes a tick
-    object per tick per axis, a quarter of this figure's drawing time)."""
+    object per tick per axis, a quarter of this figure's drawing time). An axes of None is
+    a panel not drawn in this part of the figure."""
     from matplotlib.ticker import MaxNLocator, NullLocator
 
     locator = MaxNLocator(nbins=TICKS[0], steps=[1, 2, 2.5, 5, 10])
     ticks = [t for t in locator.tick_values(*window) if window[0] <= t <= window[1]]
-    axes[-1].xaxis.set_major_locator(locator)
+    if axes[-1] is not None:
+        axes[-1].xaxis.set_major_locator(locator)
     xs = np.array([[t, t, np.nan] for t in ticks]).ravel()
     ys = np.array([[0.0, 1.0, np.nan]] * len(ticks)).ravel()
     for ax in axes[:-1]:
+        if ax is None:
+            continue
         ax.xaxis.set_major_locator(NullLocator())
         if len(xs):
             ax.plot(xs, ys, transform=ax.get_xaxis_transform(), zorder=0.5, **ps.GRID)
 
 
-def flight_figure(data):
+#: What :func:`flight_figure` draws: the whole figure, or one of two parts that together
+#: make it, each on the whole figure's canvas at the whole figure's places: the descent
+#: speed panel (on a transparent background) and the rest, so that two processes can draw
+#: them at once (:mod:`rocketsim.output.flight_png_parts`).
+PARTS = ("whole", "descent_speed", "rest")
+
+
+def flight_figure(data, part: str = "whole"):
     """The figure of a :class:`~rocketsim.flight.fly.FlightResult` or its
-    :class:`FlightCurves` (module docstring). Returns a Figure; never shows it."""
+    :class:`FlightCurves` (module docstring). Returns a Figure; never shows it.
+
+    ``part`` (:data:`PARTS`): ``whole``, or ``descent_speed`` (that panel alone, on a
+    transparent background) or ``rest`` (everything else), drawn exactly where the whole
+    figure has them, so that the first laid over the second is the whole figure."""
+    if part not in PARTS:
+        raise ValueError(f"part must be one of {', '.join(PARTS)}, not {part!r}")
     curves = data if isinstance(data, FlightCurves) else flight_curves(data)
     fig = ps.new_figure(FIGSIZE)
+    rest, speed = part != "descent_speed", part != "rest"
+    if not rest:
+        fig.patch.set_alpha(0.0)
     if not curves.stages:
-        fig.text(0.5, 0.5, f"{curves.title}\nnothing was flown ({curves.abort})", ha="center", va="center")
+        if rest:
+            fig.text(0.5, 0.5, f"{curves.title}\nnothing was flown ({curves.abort})", ha="center", va="center")
         return fig
     ascent, descent = _windows(curves)
     grid = fig.add_gridspec(4, 2, width_ratios=(1.35, 1.0), height_ratios=(1.9, 1.0, 1.0, 1.0),
                             left=0.075, right=0.95, top=0.9, bottom=0.07, wspace=0.32, hspace=0.12)
-    # Each panel of a column gets the column's time range (set by _draw_column): not shared
-    # axes, so that the upper panels can go without time ticks (see _time_grid).
-    left = [fig.add_subplot(grid[r, 0]) for r in range(4)]
-    # Descent: altitude, and the speed over two rows (descent rates, each canopy's opening
-    # shock written at its opening: under canopy the acceleration is nothing else).
-    right = [fig.add_subplot(grid[0, 1]), fig.add_subplot(grid[1:3, 1])]
-    seen: dict[str, tuple[str, str]] = {}
-    avoid = _draw_column(left[:3], curves, "ascent", ascent, seen)
-    _margin_panel(left[3], curves, ascent)
-    _draw_events(left[:3] + [left[3]], curves, ascent, "ascent", avoid)
     ylabels = (ps.axis_label("altitude above the pad", "m"), ps.axis_label("speed", "m/s"),
                ps.axis_label("axial acceleration,\n+ toward the nose", "m/s²"), ps.axis_label("static margin", "cal"))
-    for ax, label in zip(left, ylabels):
-        ps.style_axes(ax, ylabel=label, yticks=TICKS[1] + (ax is left[0]), xticks=TICKS[0])
-    left[3].set_xlabel(ps.axis_label("flight time", "s"), fontsize=ps.FONT_SIZE + 0.5)
-    left[0].set_title("ascent: lift-off to apogee", fontsize=ps.FONT_SIZE + 1, loc="left", y=1.0)
+    if rest:
+        # Each panel of a column gets the column's time range (set by _draw_column): not
+        # shared axes, so that the upper panels can go without time ticks (see _time_grid).
+        left = [fig.add_subplot(grid[r, 0]) for r in range(4)]
+        avoid = _draw_column(left[:3], curves, "ascent", ascent)
+        _margin_panel(left[3], curves, ascent)
+        _draw_events(left[:3] + [left[3]], curves, ascent, "ascent", avoid)
+        for ax, label in zip(left, ylabels):
+            ps.style_axes(ax, ylabel=label, yticks=TICKS[1] + (ax is left[0]), xticks=TICKS[0])
+        left[3].set_xlabel(ps.axis_label("flight time", "s"), fontsize=ps.FONT_SIZE + 0.5)
+        left[0].set_title("ascent: lift-off to apogee", fontsize=ps.FONT_SIZE + 1, loc="left", y=1.0)
+        _time_grid(left, ascent)
+        title = curves.title + (f"\nflight aborted: {curves.abort}" if curves.abort else f"\n{curves.subtitle}")
+        fig.suptitle(title, fontsize=ps.FONT_SIZE + 2.5, y=0.985)
     if descent is not None:
-        avoid = _draw_column(right, curves, "descent", descent, seen)
+        # Descent: altitude, and the speed over two rows (descent rates, each canopy's
+        # opening shock written at its opening: under canopy the acceleration is nothing else).
+        right = [fig.add_subplot(grid[0, 1]) if rest else None, fig.add_subplot(grid[1:3, 1]) if speed else None]
+        avoid = _draw_column(right, curves, "descent", descent)
         _draw_events(right, curves, descent, "descent", avoid)
-        speeds = [np.column_stack([p.t[sl], p.speed_mps[sl]]) for st in curves.stages for p in st.phases
-                  if (sl := _part(st, p, "descent")) is not None]
-        _opening_labels(right[1], curves, descent, speeds)
+        if speed:
+            speeds = [np.column_stack([p.t[sl], p.speed_mps[sl]]) for st in curves.stages for p in st.phases
+                      if (sl := _part(st, p, "descent")) is not None]
+            _opening_labels(right[1], curves, descent, speeds)
+            right[1].set_xlabel(ps.axis_label("flight time", "s"), fontsize=ps.FONT_SIZE + 0.5)
         for ax, label in zip(right, ylabels[:2]):
-            ps.style_axes(ax, ylabel=label, yticks=TICKS[1] + 1, xticks=TICKS[0])  # the tall panels
-        right[1].set_xlabel(ps.axis_label("flight time", "s"), fontsize=ps.FONT_SIZE + 0.5)
-        right[0].set_title("descent: apogee to landing", fontsize=ps.FONT_SIZE + 1, loc="left", y=1.0)
-    else:
+            if ax is not None:
+                ps.style_axes(ax, ylabel=label, yticks=TICKS[1] + 1, xticks=TICKS[0])  # the tall panels
+        if rest:
+            right[0].set_title("descent: apogee to landing", fontsize=ps.FONT_SIZE + 1, loc="left", y=1.0)
+        _time_grid(right, descent)
+    elif rest:
+        right = [fig.add_subplot(grid[0, 1]), fig.add_subplot(grid[1:3, 1])]
         for ax in right:
             ax.axis("off")
         right[0].text(0.5, 0.5, f"no descent flown\n({curves.abort or 'no apogee'})", ha="center", va="center",
                       transform=right[0].transAxes, fontsize=ps.FONT_SIZE + 0.5)
-    _time_grid(left, ascent)
-    if descent is not None:
-        _time_grid(right, descent)
-    _legend(fig, grid[3, 1], seen, curves.min_static_margin)
-    title = curves.title + (f"\nflight aborted: {curves.abort}" if curves.abort else f"\n{curves.subtitle}")
-    fig.suptitle(title, fontsize=ps.FONT_SIZE + 2.5, y=0.985)
+    if rest:
+        columns = ("ascent",) if descent is None else ("ascent", "descent")
+        _legend(fig, grid[3, 1], _line_keys(curves, columns), curves.min_static_margin)
     return fig
 
 

@@ -21,6 +21,7 @@ from typing import Any
 
 from rocketsim.flight import summary as summaries  # flight_summary looked up when called (a test may replace it)
 from rocketsim.output.flight_files import write_flight_outputs
+from rocketsim.output.flight_png_parts import split_flight_png
 from rocketsim.output.plot_worker import PlotWorker
 from rocketsim.output.report import render_report, write_report
 from rocketsim.output.run_files import flight_png_jobs, run_files, run_jobs
@@ -51,7 +52,8 @@ def write_fly_outputs(result, mission, folder: str | os.PathLike[str], *, units:
         # trajectory.png and flight.png go to the helper first (they need only the flight)
         # and are drawn while this process sums up the flight, writes the CSV files and
         # renders report.html, which then embeds them.
-        plots.submit_trajectory(result, out / "trajectory.png", None, also=figures)
+        # flight.png is drawn by both of the helper's processes (flight_png_parts).
+        plots.submit_trajectory(result, out / "trajectory.png", None, also=[split_flight_png(job) for job in figures])
     summary = summaries.flight_summary(result)
     if on_summary is not None:
         on_summary(summary)

@@ -4,18 +4,28 @@ A warm ``rocketsim fly`` spends about 0.5 s importing matplotlib (and its 3-D to
 0.3–0.4 s drawing its two figures; a 500-run ``monte`` spends as long again drawing its
 four. Forking a helper before the work starts lets the import overlap the flying on the
 machine's other core (``benchmarks/bench_fly.py`` measures the whole ``fly`` process;
-``rocketsim fly`` forks its helper in the entry point, :mod:`rocketsim.cli.early_worker`). The folder
-writers (:func:`rocketsim.output.fly_folder.write_fly_outputs`, the Monte Carlo's and the
-delivery's) take a started worker; without one they draw in their own process. The
-parent later sends the work down a pipe as jobs: each is
-``(function, args)``, a module-level function that writes one file atomically, pickled
-with its arguments. ``first`` jobs run in the helper; ``also`` jobs run at the same time in
-a second process (two figures at once on two cores), which the helper forks as soon as it
-has imported the modules both draw with (``shared``), before its own slower ones
-(``preload``: for ``fly`` the 3-D toolkit), and which reads its jobs from a pipe of its own,
-so that it starts drawing the moment the parent sends them; ``then`` jobs run after both. If fork is unavailable, or anything fails, the
-parent runs every job itself, so a problem shows up exactly as it would without the helper.
-The helper never prints: it leaves with ``os._exit``.
+``rocketsim fly`` forks its helper in the entry point, :mod:`rocketsim.cli.early_worker`).
+The folder writers (:func:`rocketsim.output.fly_folder.write_fly_outputs`, the Monte
+Carlo's and the delivery's) take a started worker; without one they draw in their own
+process.
+
+The parent later sends the work down a pipe as jobs (:mod:`rocketsim.output.worker_jobs`):
+each is ``(function, args)``, a module-level function that writes one file atomically,
+pickled with its arguments.
+* ``first`` jobs run in the helper;
+* ``also`` jobs run at the same time in a second process (two figures at once on two
+  cores), which the helper forks as soon as it has imported the modules both draw with
+  (``shared``, then frozen for the collector), before its own slower ones (``preload``:
+  for ``fly`` the 3-D toolkit), and which reads its jobs from a pipe of its own, so that
+  it starts drawing the moment the parent sends them;
+* a split job is one file drawn by both: its lead runs first in the helper and hands its
+  part to its rest in the second process over a pipe between the two (``fly``'s
+  ``flight.png``, :mod:`rocketsim.output.flight_png_parts`);
+* ``then`` jobs run after both.
+
+If fork is unavailable, or anything fails, the parent does all the work itself (a split
+job whole), so a problem shows up exactly as it would without the helper. The helper
+never prints: it leaves with ``os._exit``.
 
 The payload is sent with its length first: processes the parent forks later (the Monte
 Carlo workers) inherit the pipe's write end, so the helper cannot wait for end-of-file.
@@ -29,13 +39,12 @@ import os
 import pickle
 import select
 import signal
-import struct
 import threading
 from collections.abc import Sequence
 from pathlib import Path
 from types import TracebackType
 
-Job = tuple  # (function, args): a picklable module-level function writing one file
+from rocketsim.output.worker_jobs import Job, Link, SplitJob, message, plan, receive, run_jobs
 
 #: What ``fly``'s helper imports while the parent works: first the modules both of its
 #: processes draw with (:data:`FLY_SHARED`: flight.png's), then, once the second process
@@ -44,45 +53,19 @@ Job = tuple  # (function, args): a picklable module-level function writing one f
 FLY_SHARED = ("rocketsim.output.flight_plot",)
 FLY_FIGURES = ("rocketsim.output.plots",)
 
-_HEADER = struct.Struct("<Q")  # payload length, bytes
-
-
-def _run(jobs: Sequence[Job]) -> None:
-    for function, args in jobs:
-        function(*args)
-
-
-def _read_exactly(fd: int, size: int) -> bytes | None:
-    chunks, left = [], size
-    while left:
-        chunk = os.read(fd, min(left, 1 << 20))
-        if not chunk:
-            return None  # the parent closed the pipe without sending (it failed, or had nothing)
-        chunks.append(chunk)
-        left -= len(chunk)
-    return b"".join(chunks)
-
-
-def _receive(fd: int) -> tuple | None:
-    """The jobs the parent sent down ``fd`` (length, then pickle), or None if it sent none."""
-    header = _read_exactly(fd, _HEADER.size)
-    if header is None:
-        return None
-    return pickle.loads(_read_exactly(fd, _HEADER.unpack(header)[0]) or b"")
-
-
-def _second(read_fd: int, helper: int) -> None:
-    """The second process: run the ``also`` jobs the parent sends, then leave; leave at
-    once if the ``helper`` (pid) is gone first (the parent stopped it: nothing will come,
-    and processes the parent forked later may keep the pipe open)."""
+def _second(read_fd: int, helper: int, link: Link) -> None:
+    """The second process: run the ``also`` jobs the parent sends (``link``: the end its
+    jobs read the helper's parts from), then leave; leave at once if the ``helper`` (pid)
+    is gone first (the parent stopped it: nothing will come, and processes the parent
+    forked later may keep the pipe open)."""
     status = 1
     try:
         while not select.select([read_fd], [], [], 0.25)[0]:
             if os.getppid() != helper:
                 return
-        jobs = _receive(read_fd)
+        jobs = receive(read_fd)
         if jobs:
-            _run(jobs)
+            run_jobs(jobs, link)
         status = 0
     finally:
         os._exit(status)
@@ -99,23 +82,28 @@ def _child(read_fd: int, also_fd: int, shared: Sequence[str], preload: Sequence[
         # instead cost the second process more than it saved it, measured).
         gc.freeze()
         helper = os.getpid()
+        link_read, link_write = os.pipe()  # the helper's parts of split jobs, to the second
         pid = os.fork()
         if pid == 0:
             os.close(read_fd)
-            _second(also_fd, helper)
+            os.close(link_write)
+            _second(also_fd, helper, Link(link_read))
         os.close(also_fd)
+        os.close(link_read)
+        link = Link(link_write)
         jobs = None
         try:
             for module in preload:  # the helper's own slow imports, while the parent works
                 importlib.import_module(module)
-            jobs = _receive(read_fd)
+            jobs = receive(read_fd)
             if jobs is not None:
                 first, then = jobs
-                _run(first)
+                run_jobs(first, link)
         finally:  # never leave the second process running on: the parent may redo its work
+            link.close()  # (a second process waiting for a part that never came sees the end)
             ok = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) == 0
         if jobs is not None and ok:
-            _run(then)
+            run_jobs(then)
         code = 0 if ok else 1
     except BaseException:  # noqa: BLE001 - any failure: the parent redoes the work and reports it
         code = 1
@@ -137,7 +125,8 @@ class PlotWorker:
         self._shared = tuple(shared)
         self._pid: int | None = None
         self._write_fds: tuple[int, int] | None = None  # to the helper, to its second process
-        self._submitted: tuple | None = None
+        self._submitted: tuple | None = None  # the helper's, its second process's and the after jobs
+        self._serial: tuple = ()  # the same work done in this process (when the helper cannot)
         self._sender: threading.Thread | None = None
         self._sent = False  # the payload went down the pipe
         self._started = False  # forked (or found it cannot fork)
@@ -164,14 +153,17 @@ class PlotWorker:
             self._pid, self._write_fds = pid, (write_fd, also_write)
         return self
 
-    def submit(self, first: Sequence[Job], also: Sequence[Job] = (), then: Sequence[Job] = ()) -> None:
-        """Send the jobs to the helper without waiting for them (see :meth:`run`)."""
-        self._submitted = (tuple(first), tuple(also), tuple(then))
+    def submit(self, first: Sequence[Job | SplitJob], also: Sequence[Job | SplitJob] = (),
+               then: Sequence[Job] = ()) -> None:
+        """Send the jobs to the helper without waiting for them (see :meth:`run`); a
+        :class:`~rocketsim.output.worker_jobs.SplitJob` is drawn by both processes."""
+        (helper, second, after), self._serial = plan(first, also, then)
+        self._submitted = (helper, second, after)
         if self._pid is None or self._write_fds is None:
             return
         try:
-            to_second = pickle.dumps(self._submitted[1], protocol=pickle.HIGHEST_PROTOCOL)
-            to_helper = pickle.dumps((self._submitted[0], self._submitted[2]), protocol=pickle.HIGHEST_PROTOCOL)
+            to_second = message(second)
+            to_helper = message((helper, after))
         except (pickle.PicklingError, TypeError, AttributeError):
             return  # the helper gets nothing and exits; run() then does the work here
         fds, self._write_fds = self._write_fds, None
@@ -182,7 +174,7 @@ class PlotWorker:
             for fd, payload in zip(fds[::-1], (to_second, to_helper)):
                 try:
                     with os.fdopen(fd, "wb") as pipe:
-                        pipe.write(_HEADER.pack(len(payload)) + payload)
+                        pipe.write(payload)
                 except OSError:
                     pass
 
@@ -190,22 +182,20 @@ class PlotWorker:
         self._sender = threading.Thread(target=send, daemon=True)
         self._sender.start()
 
-    def run(self, first: Sequence[Job] = (), also: Sequence[Job] = (), then: Sequence[Job] = ()) -> bool:
+    def run(self, first: Sequence[Job | SplitJob] = (), also: Sequence[Job | SplitJob] = (),
+            then: Sequence[Job] = ()) -> bool:
         """Have the helper run the jobs and wait for it (when :meth:`submit` already sent
-        them, the arguments are ignored); run them here if the helper cannot. True when
-        the helper did the work."""
+        them, the arguments are ignored); run them here if the helper cannot (a split
+        job's ``whole``). True when the helper did the work."""
         if self._submitted is None:
             self.submit(first, also, then)
-        first, also, then = self._submitted
         if self._reap() and self._sent:
             return True
-        _run(first)
-        _run(also)
-        _run(then)
+        run_jobs(self._serial)
         return False
 
     def submit_trajectory(self, result, path: Path, target: tuple[float, float] | None = None,
-                          also: Sequence[Job] = (), then: Sequence[Job] = ()) -> None:
+                          also: Sequence[Job | SplitJob] = (), then: Sequence[Job] = ()) -> None:
         """``fly``: send ``trajectory.png`` of ``result`` (and the other jobs) at once. The
         helper gets the flight's positions and names only (TrajectoryData), so it never
         imports the flight's modules."""
@@ -215,7 +205,7 @@ class PlotWorker:
         self.submit([(write_trajectory_png, (trajectory_data(result), Path(path), target))], also, then)
 
     def write(self, result, path: Path, target: tuple[float, float] | None = None,
-              also: Sequence[Job] = (), then: Sequence[Job] = ()) -> Path:
+              also: Sequence[Job | SplitJob] = (), then: Sequence[Job] = ()) -> Path:
         """``fly``'s ``PlotWriter``: draw ``trajectory.png`` (and the ``also``/``then``
         jobs), or wait for what :meth:`submit_trajectory` sent."""
         if self._submitted is None:
