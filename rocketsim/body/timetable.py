@@ -43,6 +43,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocketsim.arrays import sorted_unique
 from rocketsim.body.mass import MassProperties, cylinder_inertia
 from rocketsim.values.motor import Motor, MotorMount, impulse_and_mass
 
@@ -141,7 +142,7 @@ def _grid(lit: list[LitMotor], start: float) -> np.ndarray:
         pieces.append(np.asarray(m.mount.motor.time_s, dtype=float) + offset if offset else np.asarray(m.mount.motor.time_s, dtype=float))
         if offset > IGNITION_STEP_S:
             pieces.append(np.array([offset - IGNITION_STEP_S]))
-    return np.unique(np.concatenate(pieces))
+    return sorted_unique(np.concatenate(pieces))
 
 
 def merged_time_table(airframe: MassProperties, motors: list[LitMotor]) -> TimeTable:

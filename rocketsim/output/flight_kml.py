@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rocketsim.arrays import sorted_unique
 from rocketsim.flight.events import EventKind
 from rocketsim.output.kml import STAGE_COLOURS, add_placemark, add_style, kml_document, to_lat_lon
 from rocketsim.atomic import atomic_write_text
@@ -31,7 +32,7 @@ def _path(leg) -> np.ndarray:
         return np.zeros((0, 3))
     xyz = np.concatenate(parts)
     if len(xyz) > MAX_POINTS:
-        keep = np.unique(np.concatenate([np.linspace(0, len(xyz) - 1, MAX_POINTS).astype(int), [len(xyz) - 1]]))
+        keep = sorted_unique(np.concatenate([np.linspace(0, len(xyz) - 1, MAX_POINTS).astype(int), [len(xyz) - 1]]))
         xyz = xyz[keep]
     return xyz
 

@@ -142,6 +142,7 @@ def test_without_a_compiler_or_when_asked_the_jit_flies(monkeypatch) -> None:
 
 
 def test_a_flight_with_the_compiled_kernel_loads_neither_numba_nor_scipy() -> None:
+    # (nor numpy.ma, which numpy 2's np.unique imports on its first call: 10 ms of a fly)
     _compiled()
     code = (
         "import sys\n"
@@ -149,7 +150,7 @@ def test_a_flight_with_the_compiled_kernel_loads_neither_numba_nor_scipy() -> No
         "from rocketsim.flight.fly import fly\n"
         "from rocketsim.flight.summary import flight_summary\n"
         f"flight_summary(fly(load_mission({str(REPO / 'missions' / 'clv2s1_k660.toml')!r})))\n"
-        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('numba', 'llvmlite', 'scipy')))\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('numba', 'llvmlite', 'scipy') or m == 'numpy.ma'))\n"
     )
     env = {**os.environ, "PYTHONPATH": str(PACKAGE.parent)}
     env.pop(kernel.KERNEL_ENV, None)

@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from rocketsim.arrays import sorted_unique
+
 FINISHES: dict[str, float] = {
     "polished": 2e-6,
     "smooth": 20e-6,
@@ -38,7 +40,7 @@ DEFAULT_FIN_PROFILE = "rounded"
 
 # The axes are constants, built once; the functions hand out copies, which every table
 # then owns.
-_MACH_AXIS = np.unique(np.round(np.concatenate((
+_MACH_AXIS = sorted_unique(np.round(np.concatenate((
     np.arange(0.0, 0.7, 0.05),
     np.arange(0.7, 1.3, 0.02),
     np.arange(1.3, 2.0, 0.05),
