@@ -34,7 +34,6 @@ shows the figure; :func:`write_flight_png` renders it atomically.
 
 from __future__ import annotations
 
-import io
 import os
 from pathlib import Path
 
@@ -435,10 +434,12 @@ def write_flight_png(data, path: str | os.PathLike[str], dpi: int = FLIGHT_PNG_D
     atomically. The layout is fixed (labels were placed against it), so the figure is
     rendered as laid out, without a second "tight" layout pass (which would cost a second
     full draw)."""
+    from PIL import Image
+
     from rocketsim.atomic import atomic_write_bytes
-    from rocketsim.output.tight_png import PNG_COMPRESS_LEVEL
+    from rocketsim.output.tight_png import encode_png
 
     fig = flight_figure(data)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
-    return atomic_write_bytes(path, buf.getvalue())
+    fig.set_dpi(dpi)
+    fig.canvas.draw()
+    return atomic_write_bytes(path, encode_png(Image.fromarray(np.asarray(fig.canvas.buffer_rgba()), "RGBA"), dpi))

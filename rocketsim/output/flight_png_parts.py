@@ -21,7 +21,6 @@ CLI's, which never draws) pickles its functions by name.
 
 from __future__ import annotations
 
-import io
 import os
 from pathlib import Path
 
@@ -41,23 +40,12 @@ def part_pixels(curves, part: str) -> np.ndarray:
     return np.array(fig.canvas.buffer_rgba())
 
 
-def lay_over(base: np.ndarray, over: np.ndarray) -> np.ndarray:
+def lay_over(base: np.ndarray, over: np.ndarray):
     """``over`` laid on ``base`` (both RGBA uint8, not premultiplied, same shape): the
-    Porter–Duff "over" operator (module docstring)."""
+    Porter–Duff "over" operator (module docstring), as a PIL RGBA image."""
     from PIL import Image
 
-    return np.asarray(Image.alpha_composite(Image.fromarray(base, "RGBA"), Image.fromarray(over, "RGBA")))
-
-
-def png_bytes(rgba: np.ndarray, dpi: float) -> bytes:
-    """``rgba`` encoded as PNG, with its resolution, at the figures' compression level."""
-    from PIL import Image
-
-    from rocketsim.output.tight_png import PNG_COMPRESS_LEVEL
-
-    buf = io.BytesIO()
-    Image.fromarray(rgba, "RGBA").save(buf, format="png", dpi=(dpi, dpi), compress_level=PNG_COMPRESS_LEVEL)
-    return buf.getvalue()
+    return Image.alpha_composite(Image.fromarray(base, "RGBA"), Image.fromarray(over, "RGBA"))
 
 
 def send_descent_part(curves, link: Link) -> None:
@@ -70,12 +58,13 @@ def write_from_parts(curves, path: str | os.PathLike[str], link: Link) -> Path:
     panel that comes over ``link`` on it, and write ``path`` atomically."""
     from rocketsim.atomic import atomic_write_bytes
     from rocketsim.output.flight_plot import FLIGHT_PNG_DPI
+    from rocketsim.output.tight_png import encode_png
 
     base = part_pixels(curves, "rest")
     over = link.receive()
     if over is None:
         raise RuntimeError("flight.png's descent speed panel never came from the helper")
-    return atomic_write_bytes(path, png_bytes(lay_over(base, over), FLIGHT_PNG_DPI))
+    return atomic_write_bytes(path, encode_png(lay_over(base, over), FLIGHT_PNG_DPI))
 
 
 def split_flight_png(job: tuple) -> SplitJob:

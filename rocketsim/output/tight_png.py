@@ -55,7 +55,16 @@ def tight_png(fig: Any, dpi: float, pad_inches: float) -> bytes | None:
     pad = int(round(pad_inches * dpi))
     top, bottom = max(box[0] - pad, 0), min(box[1] + pad, height)
     left, right = max(box[2] - pad, 0), min(box[3] + pad, width)
+    return encode_png(Image.fromarray(np.ascontiguousarray(rgba[top:bottom, left:right]), "RGBA"), dpi)
+
+
+def encode_png(image: Any, dpi: float) -> bytes:
+    """PNG bytes of a PIL RGBA ``image`` at :data:`PNG_COMPRESS_LEVEL`, with its resolution;
+    stored as RGB when it is opaque throughout (a figure on its white background): the
+    same pixels, a quarter less to filter and compress (about 10 ms of a 1430 × 1170
+    figure's 50) and a smaller file."""
+    if image.mode == "RGBA" and image.getchannel("A").getextrema() == (255, 255):
+        image = image.convert("RGB")
     buf = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(rgba[top:bottom, left:right]), "RGBA").save(
-        buf, format="png", dpi=(dpi, dpi), compress_level=PNG_COMPRESS_LEVEL)
+    image.save(buf, format="png", dpi=(dpi, dpi), compress_level=PNG_COMPRESS_LEVEL)
     return buf.getvalue()

@@ -14,9 +14,10 @@ from rocketsim.flight.fly import fly
 from rocketsim.mission.loader import load_mission
 from rocketsim.output.flight_curves import FlightCurves, Mark, PhaseCurve, StageCurves, flight_curves
 from rocketsim.output.flight_plot import FLIGHT_PNG_DPI, FIGSIZE, flight_figure, write_flight_png
-from rocketsim.output.flight_png_parts import lay_over, part_pixels, png_bytes, split_flight_png
+from rocketsim.output.flight_png_parts import lay_over, part_pixels, split_flight_png
 from rocketsim.output.plot_worker import PlotWorker
 from rocketsim.output.run_files import flight_png_jobs
+from rocketsim.output.tight_png import encode_png
 
 MISSIONS = ("clv2s1_k660", "clv2s1_l730", "blackstreak", "camdart", "three_stage")
 
@@ -61,7 +62,7 @@ def test_the_parts_laid_over_each_other_are_the_whole_figure(curves, tmp_path: P
     rest, panel = part_pixels(curves[name], "rest"), part_pixels(curves[name], "descent_speed")
     expected_shape = (round(FIGSIZE[1] * FLIGHT_PNG_DPI), round(FIGSIZE[0] * FLIGHT_PNG_DPI), 4)
     assert rest.shape == panel.shape == expected_shape
-    _assert_same_figure(whole, _pixels(png_bytes(lay_over(rest, panel), FLIGHT_PNG_DPI)))
+    _assert_same_figure(whole, _pixels(encode_png(lay_over(rest, panel), FLIGHT_PNG_DPI)))
 
 
 def test_the_descent_speed_panel_is_drawn_only_in_its_own_place(curves) -> None:

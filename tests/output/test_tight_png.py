@@ -63,3 +63,21 @@ def test_save_figure_falls_back_to_the_tight_box(tmp_path) -> None:
     path = save_figure(_figure(spanning=True), tmp_path / "edge.png", dpi=100)
     width, height = Image.open(path).size
     assert width > 300 and height > 200  # the tick labels outside the axes are kept
+
+
+def test_an_opaque_figure_is_stored_as_rgb_with_the_same_pixels() -> None:
+    from PIL import Image
+
+    from rocketsim.output.tight_png import encode_png
+
+    rng = np.random.default_rng(3)
+    opaque = rng.integers(0, 256, size=(40, 60, 4), dtype=np.uint8)
+    opaque[..., 3] = 255
+    stored = Image.open(io.BytesIO(encode_png(Image.fromarray(opaque, "RGBA"), 100)))
+    assert stored.mode == "RGB"
+    assert np.array_equal(np.asarray(stored.convert("RGBA")), opaque)
+    assert stored.info["dpi"] == pytest.approx((100, 100), abs=0.01)
+    see_through = opaque.copy()
+    see_through[0, 0, 3] = 10  # one pixel not opaque: the alpha channel is kept
+    kept = Image.open(io.BytesIO(encode_png(Image.fromarray(see_through, "RGBA"), 100)))
+    assert kept.mode == "RGBA" and np.array_equal(np.asarray(kept), see_through)
