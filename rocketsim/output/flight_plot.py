@@ -374,11 +374,11 @@ def flight_figure(data, part: str = "whole"):
         raise ValueError(f"part must be one of {', '.join(PARTS)}, not {part!r}")
     curves = data if isinstance(data, FlightCurves) else flight_curves(data)
     fig = ps.new_figure(FIGSIZE)
-    rest, speed = part != "descent_speed", part != "rest"
-    if not rest:
+    draws_rest, draws_speed_panel = part != "descent_speed", part != "rest"
+    if not draws_rest:
         fig.patch.set_alpha(0.0)
     if not curves.stages:
-        if rest:
+        if draws_rest:
             fig.text(0.5, 0.5, f"{curves.title}\nnothing was flown ({curves.abort})", ha="center", va="center")
         return fig
     ascent, descent = _windows(curves)
@@ -386,7 +386,7 @@ def flight_figure(data, part: str = "whole"):
                             left=0.075, right=0.95, top=0.9, bottom=0.07, wspace=0.32, hspace=0.12)
     ylabels = (ps.axis_label("altitude above the pad", "m"), ps.axis_label("speed", "m/s"),
                ps.axis_label("axial acceleration,\n+ toward the nose", "m/s²"), ps.axis_label("static margin", "cal"))
-    if rest:
+    if draws_rest:
         # Each panel of a column gets the column's time range (set by _draw_column): not
         # shared axes, so that the upper panels can go without time ticks (see _time_grid).
         left = [fig.add_subplot(grid[r, 0]) for r in range(4)]
@@ -403,10 +403,11 @@ def flight_figure(data, part: str = "whole"):
     if descent is not None:
         # Descent: altitude, and the speed over two rows (descent rates, each canopy's
         # opening shock written at its opening: under canopy the acceleration is nothing else).
-        right = [fig.add_subplot(grid[0, 1]) if rest else None, fig.add_subplot(grid[1:3, 1]) if speed else None]
+        right = [fig.add_subplot(grid[0, 1]) if draws_rest else None,
+                 fig.add_subplot(grid[1:3, 1]) if draws_speed_panel else None]
         avoid = _draw_column(right, curves, "descent", descent)
         _draw_events(right, curves, descent, "descent", avoid)
-        if speed:
+        if draws_speed_panel:
             speeds = [np.column_stack([p.t[sl], p.speed_mps[sl]]) for st in curves.stages for p in st.phases
                       if (sl := _part(st, p, "descent")) is not None]
             _opening_labels(right[1], curves, descent, speeds)
@@ -414,16 +415,16 @@ def flight_figure(data, part: str = "whole"):
         for ax, label in zip(right, ylabels[:2]):
             if ax is not None:
                 ps.style_axes(ax, ylabel=label, yticks=TICKS[1] + 1, xticks=TICKS[0])  # the tall panels
-        if rest:
+        if draws_rest:
             right[0].set_title("descent: apogee to landing", fontsize=ps.FONT_SIZE + 1, loc="left", y=1.0)
         _time_grid(right, descent)
-    elif rest:
+    elif draws_rest:
         right = [fig.add_subplot(grid[0, 1]), fig.add_subplot(grid[1:3, 1])]
         for ax in right:
             ax.axis("off")
         right[0].text(0.5, 0.5, f"no descent flown\n({curves.abort or 'no apogee'})", ha="center", va="center",
                       transform=right[0].transAxes, fontsize=ps.FONT_SIZE + 0.5)
-    if rest:
+    if draws_rest:
         columns = ("ascent",) if descent is None else ("ascent", "descent")
         _legend(fig, grid[3, 1], _line_keys(curves, columns), curves.min_static_margin)
     return fig
