@@ -46,7 +46,7 @@ MODULES = _modules()
 #: The floors of the house, bottom first (docs/architecture.md). A name is a subpackage of
 #: ``rocketsim`` or one of its top-level modules.
 LAYERS: tuple[frozenset[str], ...] = (
-    frozenset({"__init__", "errors", "warning", "filehash", "atomic"}),  # ground floor
+    frozenset({"__init__", "errors", "warning", "filehash", "atomic", "arrays"}),  # ground floor
     frozenset({"values"}),                 # the mission, part and motor value types
     frozenset({"body", "atmosphere"}),     # calculators on values: geometry, mass, air
     frozenset({"aero"}),                   # aerodynamic models
