@@ -124,7 +124,9 @@ def main() -> None:
           f"rebuilding / one flight: {(whole - kernel) / kernel:.2f}")
     print(f"per flight, geometry's tables rebuilt:          {geometry * 1e3:.2f} ms; "
           f"rebuilding / one flight: {(geometry - kernel) / kernel:.2f}  (target <= 2)")
-    wall, floor, kernel_floor = time_process(max(3, args.repeat // 10))
+    # At least 10 processes of each: this machine's speed drifts from minute to minute (even
+    # medians of 20 ranged 1.19-1.53 on one afternoon), and a median of 5 is one slow minute.
+    wall, floor, kernel_floor = time_process(max(10, args.repeat // 10))
     print(f"whole warm `rocketsim fly` process:              {wall:.2f} s   (target <= 1.5 s)")
     print(f"import floor (python -c 'import numba, matplotlib.pyplot'): {floor:.2f} s; "
           f"fly / floor = {wall / floor:.2f}  (target <= 1.25)")

@@ -51,8 +51,8 @@ def write_fly_outputs(result, mission, folder: str | os.PathLike[str], *, units:
     if plots is not None:
         # trajectory.png and flight.png go to the helper first (they need only the flight)
         # and are drawn while this process sums up the flight, writes the CSV files and
-        # renders report.html, which then embeds them.
-        # flight.png is drawn by both of the helper's processes (flight_png_parts).
+        # renders report.html, which then embeds them; flight.png is drawn by both of the
+        # helper's processes at once (flight_png_parts).
         plots.submit_trajectory(result, out / "trajectory.png", None, also=[split_flight_png(job) for job in figures])
     summary = summaries.flight_summary(result)
     if on_summary is not None:
