@@ -52,6 +52,9 @@ KERNEL_SOURCES = (
     "aero/interface.py",
 )
 
+#: The extension modules' file-name suffix on this interpreter (``.cpython-311-x86_64-linux-gnu.so``).
+EXT_SUFFIX = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+
 #: Distributions whose versions change the machine code.
 _TOOLCHAIN = ("numba", "llvmlite", "numpy")
 
@@ -72,7 +75,7 @@ def kernel_key() -> str:
 
 def kernel_file_name(key: str) -> str:
     """File name of the build ``key``: ``kernel-<key><extension suffix>``."""
-    return f"kernel-{key}{sysconfig.get_config_var('EXT_SUFFIX') or '.so'}"
+    return f"kernel-{key}{EXT_SUFFIX}"
 
 
 def cache_folders() -> tuple[Path, ...]:
@@ -140,15 +143,14 @@ def build_kernel(folder: Path, key: str) -> Path:
     with tempfile.TemporaryDirectory(dir=folder, prefix=".kernel-build-") as work:
         cc = CC(MODULE_NAME)
         cc.output_dir = work
-        cc.output_file = "kernel" + (sysconfig.get_config_var("EXT_SUFFIX") or ".so")
+        cc.output_file = "kernel" + EXT_SUFFIX
         cc.verbose = False
         cc.export("integrate", integrate_signature)(integrator.integrate.py_func)
         cc.export("diagnostics", diagnostics_signature)(integrator.diagnostics.py_func)
         cc.compile()
         os.replace(Path(work) / cc.output_file, target)
-    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     for old in folder.glob("kernel-*"):
         # Only this interpreter's older builds: another Python sharing the folder keeps its own.
-        if old != target and old.name.endswith(suffix):
+        if old != target and old.name.endswith(EXT_SUFFIX):
             old.unlink(missing_ok=True)
     return target

@@ -39,7 +39,6 @@ import os
 import pickle
 import select
 import signal
-import threading
 from collections.abc import Sequence
 from pathlib import Path
 from types import TracebackType
@@ -124,10 +123,9 @@ class PlotWorker:
         self._preload = tuple(preload)
         self._shared = tuple(shared)
         self._pid: int | None = None
-        self._write_fds: tuple[int, int] | None = None  # to the helper, to its second process
-        self._submitted: tuple | None = None  # the helper's, its second process's and the after jobs
+        self._links: tuple[Link, Link] | None = None  # the jobs' pipes to the helper, to its second process
+        self._submitted = False
         self._serial: tuple = ()  # the same work done in this process (when the helper cannot)
-        self._sender: threading.Thread | None = None
         self._sent = False  # the payload went down the pipe
         self._started = False  # forked (or found it cannot fork)
 
@@ -150,7 +148,7 @@ class PlotWorker:
                 _child(read_fd, also_read, self._shared, self._preload)
             os.close(read_fd)
             os.close(also_read)
-            self._pid, self._write_fds = pid, (write_fd, also_write)
+            self._pid, self._links = pid, (Link(write_fd), Link(also_write))
         return self
 
     def submit(self, first: Sequence[Job | SplitJob], also: Sequence[Job | SplitJob] = (),
@@ -158,36 +156,24 @@ class PlotWorker:
         """Send the jobs to the helper without waiting for them (see :meth:`run`); a
         :class:`~rocketsim.output.worker_jobs.SplitJob` is drawn by both processes."""
         (helper, second, after), self._serial = plan(first, also, then)
-        self._submitted = (helper, second, after)
-        if self._pid is None or self._write_fds is None:
+        self._submitted = True
+        if self._pid is None or self._links is None:
             return
         try:
             to_second = message(second)
             to_helper = message((helper, after))
         except (pickle.PicklingError, TypeError, AttributeError):
             return  # the helper gets nothing and exits; run() then does the work here
-        fds, self._write_fds = self._write_fds, None
         self._sent = True
-
-        def send() -> None:
-            # The second process's jobs first: it is ready sooner, and flight.png is the longer.
-            for fd, payload in zip(fds[::-1], (to_second, to_helper)):
-                try:
-                    with os.fdopen(fd, "wb") as pipe:
-                        pipe.write(payload)
-                except OSError:
-                    pass
-
-        # A big payload fills the pipe until the helper reads it: a thread waits for that.
-        self._sender = threading.Thread(target=send, daemon=True)
-        self._sender.start()
+        self._links[1].send_message(to_second)
+        self._links[0].send_message(to_helper)
 
     def run(self, first: Sequence[Job | SplitJob] = (), also: Sequence[Job | SplitJob] = (),
             then: Sequence[Job] = ()) -> bool:
         """Have the helper run the jobs and wait for it (when :meth:`submit` already sent
         them, the arguments are ignored); run them here if the helper cannot (a split
         job's ``whole``). True when the helper did the work."""
-        if self._submitted is None:
+        if not self._submitted:
             self.submit(first, also, then)
         if self._reap() and self._sent:
             return True
@@ -208,18 +194,15 @@ class PlotWorker:
               also: Sequence[Job | SplitJob] = (), then: Sequence[Job] = ()) -> Path:
         """``fly``'s ``PlotWriter``: draw ``trajectory.png`` (and the ``also``/``then``
         jobs), or wait for what :meth:`submit_trajectory` sent."""
-        if self._submitted is None:
+        if not self._submitted:
             self.submit_trajectory(result, path, target, also, then)
         self.run()
         return Path(path)
 
     def _reap(self) -> bool:
-        if self._sender is not None:
-            self._sender.join()
-            self._sender = None
-        for fd in self._write_fds or ():
-            os.close(fd)
-        self._write_fds = None
+        for link in self._links or ():
+            link.close()  # (an end nothing was sent down closes unsent: the helper sees the end)
+        self._links = None
         if self._pid is None:
             return False
         _, status = os.waitpid(self._pid, 0)

@@ -75,17 +75,24 @@ def message(value: Any) -> bytes:
 
 
 class Link:
-    """One end of the pipe from the helper to its second process (the helper writes)."""
+    """The writing or the reading end of a pipe between two of the worker's processes: the
+    parent's jobs to the helper and to its second process, and the helper's parts to the
+    second process."""
 
     def __init__(self, fd: int) -> None:
         self._fd: int | None = fd
         self._sender: threading.Thread | None = None
 
     def send(self, value: Any) -> None:
-        """Hand ``value`` to the other process without waiting for it to read: a figure's
-        pixels fill the pipe many times over, and the helper has its own figure to draw
-        meanwhile (a thread writes; the write waits outside the interpreter's lock)."""
-        fd, data = self._fd, message(value)
+        """Hand ``value`` to the other process (:meth:`send_message`)."""
+        self.send_message(message(value))
+
+    def send_message(self, data: bytes) -> None:
+        """Write one :func:`message` without waiting for the other process to read it: a
+        figure's pixels or a job list fill the pipe many times over, and the writer has its
+        own work meanwhile (a thread writes; the write waits outside the interpreter's
+        lock). The end is closed once written."""
+        fd = self._fd
         if fd is None:
             raise RuntimeError("this end of the link is closed")
         self._fd = None

@@ -127,7 +127,13 @@ def _side_nozzles(mounts: tuple[MotorMount, ...], parts: tuple[Part, ...], count
     radius of them), each body holding its share of the mount's motors, on its own axis."""
     reach = 0.5 * geometry.max_diameter(parts)
     on_axis = tuple(m for m in mounts if abs(m.radial_position - radial) <= reach)
-    return tuple(replace(n, count=max(1, round(n.count / count)), radial_m=0.0) for n in nozzles_from_mounts(on_axis))
+    return _one_body_share(nozzles_from_mounts(on_axis), count)
+
+
+def _one_body_share(nozzles: tuple[Nozzle, ...], count: int) -> tuple[Nozzle, ...]:
+    """``nozzles`` shared among ``count`` like bodies, as one of them sees them in its base:
+    its share of each (at least one), on its own axis."""
+    return tuple(replace(n, count=max(1, round(n.count / count)), radial_m=0.0) for n in nozzles)
 
 
 def _base_nozzles(mounts: tuple[MotorMount, ...], aero_count: int) -> tuple[Nozzle, ...]:
@@ -137,9 +143,7 @@ def _base_nozzles(mounts: tuple[MotorMount, ...], aero_count: int) -> tuple[Nozz
     booster on its own axis (its coefficients × ``aero_count``), while its mounts keep
     their places beside the rocket's axis: each booster's base holds its share of them."""
     nozzles = nozzles_from_mounts(mounts)
-    if aero_count == 1:
-        return nozzles
-    return tuple(replace(n, count=max(1, round(n.count / aero_count)), radial_m=0.0) for n in nozzles)
+    return nozzles if aero_count == 1 else _one_body_share(nozzles, aero_count)
 
 
 def build_configuration(
